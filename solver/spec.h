@@ -1,0 +1,131 @@
+#pragma once
+// Plain description of a case: what the preset says, with defaults. No JSON here; app/ fills it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "types.h"
+
+namespace overtop::solver {
+
+struct Box {
+  Vec2 min = Vec2::Zero();
+  Vec2 max = Vec2::Zero();
+};
+
+// A wall is a polyline; particles are laid on it and on `layers` parallel copies on its
+// right-hand side (walking from the first point to the last), which must face away from the fluid.
+struct WallSpec {
+  std::vector<Vec2> points;
+  int layers = 0;  // 0: enough layers to fill the kernel support
+};
+
+// A block of fluid: a box or a closed polygon, filled on the dr0 lattice.
+struct FluidSpec {
+  std::optional<Box> box;
+  std::vector<Vec2> polygon;
+};
+
+enum class SchemeKind { Wcsph, Isph };
+enum class KernelKind { WendlandC2, CubicSpline };
+enum class IntegratorKind { Symplectic, Verlet };
+enum class ViscosityModel { LaminarSps, Artificial };
+enum class PpeSource { DivergenceFree, DensityInvariant, Mixed };
+enum class TurbulenceModel { Sps, None };
+enum class SurfaceCriterion { KernelSum, PositionDivergence };
+
+struct DensityDiffusionSpec {
+  bool enabled = true;
+  Real delta = 0.1;
+};
+
+struct PpeSpec {
+  PpeSource source = PpeSource::DivergenceFree;
+  Real mix = 0.5;  // weight of the density-invariant source in the mixed form
+  Real tolerance = 1e-6;
+  int max_iterations = 1000;
+  Real dirichlet_threshold = 0.88;  // λ below which ISPH imposes p = 0
+};
+
+struct ShiftingSpec {
+  bool enabled = true;
+  Real coefficient = 2.0;  // Lind et al. (2012) A in δr = -A h |u| dt ∇C
+};
+
+struct SolverSpec {
+  SchemeKind scheme = SchemeKind::Wcsph;
+  KernelKind kernel = KernelKind::WendlandC2;
+  Real h_over_dr0 = 1.3;
+  IntegratorKind integrator = IntegratorKind::Symplectic;
+  int verlet_euler_every = 40;
+  Real cfl = 0.2;
+  Real c0 = 0.0;  // m/s; 0 means 10·sqrt(2 g H) with H the fluid's height span
+  Real rho0 = kWaterDensity;
+  DensityDiffusionSpec density_diffusion;
+  ViscosityModel viscosity = ViscosityModel::LaminarSps;
+  Real alpha = 0.01;  // Monaghan artificial viscosity
+  Real nu_water = kWaterViscosity;
+  PpeSpec ppe;
+  ShiftingSpec shifting;
+  Real dt_max = 1e-3;  // s
+};
+
+struct TurbulenceSpec {
+  TurbulenceModel model = TurbulenceModel::Sps;
+  Real cs = 0.1;
+};
+
+struct SurfaceViscositySpec {
+  bool enabled = false;
+  std::optional<Real> nu;           // m²/s, given directly
+  std::optional<Real> coefficient;  // C_S: ν_S = C_S · dr0 · sqrt(g d)
+  Real reference_depth = 0.0;       // d, m
+  SurfaceCriterion criterion = SurfaceCriterion::KernelSum;
+  Real ramp_full = 0.75;  // λ at or below which the weight is 1
+  Real ramp_none = 0.95;  // λ at or above which the weight is 0
+  Real divergence_threshold = 1.5;  // ∇·r below which a particle is on the surface
+};
+
+enum class ProbeType { SurgeFront, Pressure, WaveGauge, OvertoppingGate, Runup };
+
+struct ProbeSpec {
+  std::string name;
+  ProbeType type = ProbeType::Pressure;
+  Vec2 position = Vec2::Zero();  // pressure probe point; surge front: back wall foot
+  Real x = 0.0;                  // wave gauge / gate abscissa
+  Real direction = 1.0;          // surge front: +1 runs to +x, −1 to −x
+};
+
+struct OpenSides {
+  bool left = false, right = false, top = false, bottom = false;
+};
+
+struct CaseSpec {
+  std::string name;
+  std::string description;
+  Real dr0 = 0.01;
+  Real duration = 1.0;
+  Vec2 gravity = Vec2(0.0, -9.81);
+  Box domain;
+  OpenSides open_sides;
+  std::vector<WallSpec> walls;
+  std::vector<FluidSpec> fluid;
+  SolverSpec solver;
+  TurbulenceSpec turbulence;
+  SurfaceViscositySpec surface_viscosity;
+  std::vector<ProbeSpec> probes;
+  // Initial free-surface deflection for sloshing tests: η(x) = amplitude·cos(k (x − x0)).
+  Real initial_wave_amplitude = 0.0;
+  Real initial_wave_length = 0.0;
+  Real initial_wave_x0 = 0.0;
+  Real noise_window_start = 0.0;  // s, start of the time-averaging window of the noise metrics
+};
+
+// ν_S in m²/s from whichever form the preset used; 0 when surface viscosity is off.
+Real resolved_surface_viscosity(const CaseSpec& spec);
+// Height span of all fluid blocks (m); sets default sound speed and colour ranges.
+Real fluid_height(const CaseSpec& spec);
+// c0 as the solver will use it.
+Real resolved_sound_speed(const CaseSpec& spec);
+
+}  // namespace overtop::solver

@@ -1,0 +1,33 @@
+# CTest labels (DESIGN §5): unit, render, e2e, physics run in CI; validation by hand.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(OVERTOP_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Measured data for validation (shared/reference)")
+
+# One gtest executable per folder; every test in it carries that folder's label.
+function(overtop_test_folder folder label)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(exe overtop_${folder}_tests)
+  add_executable(${exe} ${sources})
+  target_link_libraries(${exe} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main
+                                       overtop_warnings overtop_sanitize)
+  target_compile_definitions(${exe} PRIVATE
+    OVERTOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    OVERTOP_REFERENCE_DIR="${OVERTOP_REFERENCE_DIR}"
+    OVERTOP_BINARY="$<TARGET_FILE:overtop>"
+    OVERTOP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${folder}-output")
+  gtest_discover_tests(${exe} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+overtop_test_folder(unit unit overtop_solver)
+overtop_test_folder(app unit overtop_app)
+if(OVERTOP_BUILD_RENDER)
+  overtop_test_folder(render render overtop_render)
+endif()
+overtop_test_folder(e2e e2e overtop_app)
+overtop_test_folder(physics physics overtop_solver)
+overtop_test_folder(validation validation overtop_app)
