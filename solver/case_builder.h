@@ -1,0 +1,13 @@
+#pragma once
+// CaseSpec → initial State: wall layers, fluid on the lattice, hydrostatic density.
+#include "spec.h"
+#include "state.h"
+
+namespace overtop::solver {
+
+// Layers a wall needs so that a fluid particle at the wall sees a full support.
+int default_wall_layers(const CaseSpec& spec);
+
+State build_initial_state(const CaseSpec& spec);
+
+}  // namespace overtop::solver

@@ -1,0 +1,95 @@
+#include "integrity_check.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "case_builder.h"
+
+namespace overtop::solver {
+
+IntegrityCheck::IntegrityCheck(const CaseSpec& spec, Real first_dt)
+    : domain_(spec.domain), open_(spec.open_sides), min_dt_(1e-4 * first_dt) {
+  for (const WallSpec& w : spec.walls) {
+    const int layers = w.layers > 0 ? w.layers : default_wall_layers(spec);
+    for (std::size_t s = 0; s + 1 < w.points.size(); ++s) {
+      const Vec2 a = w.points[s], b = w.points[s + 1];
+      const Real len = (b - a).norm();
+      if (len <= 0.0) continue;
+      const Vec2 t = (b - a) / len;
+      // A particle counts as inside only well past the wall line, so that fluid resting on
+      // it (at dr0/2) is never flagged.
+      segments_.push_back({a, Vec2(t[1], -t[0]), t, len, layers * spec.dr0});
+    }
+  }
+}
+
+namespace {
+
+std::string where(const State& s, std::size_t i) {
+  std::ostringstream o;
+  o << "at t = " << s.time << " s, step " << s.step << ", particle " << s.particles.id[i];
+  return o.str();
+}
+
+StepReport failure(StepStatus status, std::string message) {
+  StepReport r;
+  r.status = status;
+  r.message = std::move(message);
+  return r;
+}
+
+}  // namespace
+
+StepReport IntegrityCheck::check(State& state) const {
+  Particles& p = state.particles;
+  std::vector<char> leaving;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    const Vec2& x = p.position[i];
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]))
+      return failure(StepStatus::NonFinite, "position is not finite " + where(state, i));
+    if (!std::isfinite(p.velocity[i][0]) || !std::isfinite(p.velocity[i][1]))
+      return failure(StepStatus::NonFinite, "velocity is not finite " + where(state, i));
+    if (!std::isfinite(p.density[i]) || p.density[i] <= 0.0)
+      return failure(StepStatus::NonFinite, "density is not finite and positive " + where(state, i));
+
+    const bool out_left = x[0] < domain_.min[0], out_right = x[0] > domain_.max[0];
+    const bool out_bottom = x[1] < domain_.min[1], out_top = x[1] > domain_.max[1];
+    if (out_left || out_right || out_bottom || out_top) {
+      const bool through_open = (out_left && open_.left) || (out_right && open_.right) ||
+                                (out_bottom && open_.bottom) || (out_top && open_.top);
+      if (!through_open) {
+        std::ostringstream o;
+        o << "fluid left the domain through a closed side " << where(state, i) << " at (" << x[0]
+          << ", " << x[1] << ") m";
+        return failure(StepStatus::LeftDomain, o.str());
+      }
+      if (leaving.empty()) leaving.assign(p.size(), 0);
+      leaving[i] = 1;
+      continue;
+    }
+    for (const Segment& s : segments_) {
+      const Real depth = (x - s.a).dot(s.n);
+      const Real along = (x - s.a).dot(s.t);
+      if (depth > 0.5 * s.thickness && depth < s.thickness && along >= 0.0 && along <= s.length) {
+        std::ostringstream o;
+        o << "fluid particle inside a wall " << where(state, i) << " at (" << x[0] << ", " << x[1]
+          << ") m";
+        return failure(StepStatus::ParticleInWall, o.str());
+      }
+    }
+  }
+  if (!leaving.empty()) {
+    for (char c : leaving) state.removed += c;
+    p.remove_if(leaving);
+  }
+  if (state.last_dt < min_dt_) {
+    std::ostringstream o;
+    o << "time step collapsed to " << state.last_dt << " s at t = " << state.time << " s, step "
+      << state.step;
+    return failure(StepStatus::TimeStepCollapsed, o.str());
+  }
+  return {};
+}
+
+}  // namespace overtop::solver

@@ -1,0 +1,29 @@
+#pragma once
+// After every step: non-finite values, fluid inside a wall, fluid out of the domain (removed and
+// counted through open sides, a failure through closed ones), dt collapsing.
+#include <vector>
+
+#include "spec.h"
+#include "state.h"
+#include "step_report.h"
+
+namespace overtop::solver {
+
+class IntegrityCheck {
+ public:
+  IntegrityCheck(const CaseSpec& spec, Real first_dt);
+  // Removes fluid that left through an open side; returns a failed report on anything else.
+  StepReport check(State& state) const;
+
+ private:
+  struct Segment {
+    Vec2 a, n, t;  // start, outward (wall-side) normal, unit tangent
+    Real length, thickness;
+  };
+  std::vector<Segment> segments_;
+  Box domain_;
+  OpenSides open_;
+  Real min_dt_;
+};
+
+}  // namespace overtop::solver

@@ -1,0 +1,53 @@
+#pragma once
+// Cell-linked list with cell size = kernel support. Particles are sorted by cell (counting
+// sort), so a cell's particles are one contiguous index range and neighbour loops walk memory
+// in space order.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "types.h"
+
+namespace overtop::solver {
+
+class NeighborGrid {
+ public:
+  // Builds cells over [lo, hi] and returns the order that sorts `positions` by cell
+  // (stable, so equal inputs give equal orders whatever the thread count). The neighbour
+  // queries below are valid once the caller has permuted the particles by that order.
+  std::vector<Index> build(const std::vector<Vec2>& positions, const Vec2& lo, const Vec2& hi,
+                           Real cell_size);
+
+  // Calls f(j) for every particle j in the 3×3 cells around x (a superset of the support),
+  // in a fixed order: cells row by row, particles in index order.
+  template <class F>
+  void for_each_candidate(const Vec2& x, F&& f) const {
+    const int cx = cell_x(x[0]);
+    const int cy = cell_y(x[1]);
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int y = cy + dy;
+      if (y < 0 || y >= ny_) continue;
+      const int x0 = std::max(cx - 1, 0);
+      const int x1 = std::min(cx + 1, nx_ - 1);
+      // Cells of one row are contiguous in the sorted order: one range per row.
+      const Index begin = cell_start_[static_cast<std::size_t>(y * nx_ + x0)];
+      const Index end = cell_start_[static_cast<std::size_t>(y * nx_ + x1 + 1)];
+      for (Index j = begin; j < end; ++j) f(j);
+    }
+  }
+
+  Real cell_size() const { return cell_; }
+
+ private:
+  int cell_x(Real x) const { return std::clamp(static_cast<int>(std::floor((x - lo_[0]) / cell_)), 0, nx_ - 1); }
+  int cell_y(Real y) const { return std::clamp(static_cast<int>(std::floor((y - lo_[1]) / cell_)), 0, ny_ - 1); }
+  int cell_of(const Vec2& x) const { return cell_y(x[1]) * nx_ + cell_x(x[0]); }
+
+  Vec2 lo_ = Vec2::Zero();
+  Real cell_ = 1.0;
+  int nx_ = 1, ny_ = 1;
+  std::vector<Index> cell_start_;  // size nx*ny + 1
+  std::vector<int> cell_index_;
+};
+
+}  // namespace overtop::solver

@@ -1,0 +1,58 @@
+#include "particles.h"
+
+namespace overtop::solver {
+
+namespace {
+
+// Every per-particle array, so that resize/permute/remove cannot forget one.
+template <class F>
+void for_each_field(Particles& p, F&& f) {
+  f(p.position); f(p.velocity); f(p.density); f(p.mass); f(p.kind); f(p.id);
+  f(p.pressure); f(p.wall_velocity); f(p.prescribed_velocity); f(p.prescribed_acceleration);
+  f(p.kernel_sum); f(p.position_divergence); f(p.surface_weight);
+  f(p.nu_turbulent); f(p.nu_surface); f(p.nu_effective); f(p.k_sps); f(p.vorticity);
+  f(p.neighbour_count); f(p.acceleration); f(p.density_rate);
+  f(p.position0); f(p.velocity0); f(p.density0);
+}
+
+}  // namespace
+
+void Particles::resize(std::size_t n) {
+  for_each_field(*this, [n](auto& v) { v.resize(n); });
+}
+
+void Particles::add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind k) {
+  const std::size_t i = size();
+  resize(i + 1);
+  position[i] = x;
+  velocity[i] = v;
+  density[i] = rho;
+  mass[i] = m;
+  kind[i] = k;
+  id[i] = static_cast<Index>(i);
+  wall_velocity[i] = Vec2::Zero();
+  prescribed_velocity[i] = Vec2::Zero();
+  prescribed_acceleration[i] = Vec2::Zero();
+  acceleration[i] = Vec2::Zero();
+  position0[i] = x;
+  velocity0[i] = v;
+  density0[i] = rho;
+}
+
+void Particles::permute(const std::vector<Index>& order) {
+  for_each_field(*this, [&order](auto& v) {
+    auto old = v;  // small copy per field; the sort runs once per step
+    for (std::size_t i = 0; i < order.size(); ++i) v[i] = old[static_cast<std::size_t>(order[i])];
+  });
+}
+
+void Particles::remove_if(const std::vector<char>& flag) {
+  for_each_field(*this, [&flag](auto& v) {
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!flag[i]) v[w++] = v[i];
+    v.resize(w);
+  });
+}
+
+}  // namespace overtop::solver

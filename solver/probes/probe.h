@@ -1,0 +1,32 @@
+#pragma once
+// A probe reads the particles at an output instant and returns one row of values.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/sph_context.h"
+#include "solver/spec.h"
+#include "solver/state.h"
+
+namespace overtop::solver {
+
+struct ProbeColumn {
+  std::string name;  // "front_x"
+  std::string unit;  // "m"
+};
+
+class Probe {
+ public:
+  explicit Probe(std::string name) : name_(std::move(name)) {}
+  virtual ~Probe() = default;
+  const std::string& name() const { return name_; }
+  virtual std::vector<ProbeColumn> columns() const = 0;
+  virtual std::vector<Real> sample(const State& state, const SphContext& ctx) = 0;
+
+ private:
+  std::string name_;
+};
+
+std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const CaseSpec& c);
+
+}  // namespace overtop::solver

@@ -1,0 +1,20 @@
+#pragma once
+// A time-integration scheme advances the State by one step. WCSPH and ISPH implement it.
+#include <memory>
+
+#include "spec.h"
+#include "state.h"
+#include "step_report.h"
+
+namespace overtop::solver {
+
+class Scheme {
+ public:
+  virtual ~Scheme() = default;
+  // Advances state by one adaptive step; state.time and state.step move on.
+  virtual StepReport step(State& state) = 0;
+};
+
+std::unique_ptr<Scheme> make_scheme(const CaseSpec& spec, const State& initial);
+
+}  // namespace overtop::solver

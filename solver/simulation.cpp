@@ -1,0 +1,105 @@
+#include "simulation.h"
+
+#include "case_builder.h"
+
+namespace overtop::solver {
+
+Simulation::Simulation(const CaseSpec& spec)
+    : spec_(spec),
+      state_(build_initial_state(spec)),
+      ctx_(make_context(spec)),
+      nu_s_(resolved_surface_viscosity(spec)),
+      scheme_(make_scheme(spec, state_)) {
+  for (const ProbeSpec& ps : spec.probes)
+    if (auto probe = make_probe(ps, spec)) probes_.push_back(std::move(probe));
+}
+
+Simulation::~Simulation() = default;
+
+StepReport Simulation::step() {
+  StepReport report = scheme_->step(state_);
+  if (!integrity_) integrity_ = std::make_unique<IntegrityCheck>(spec_, state_.last_dt);
+  if (!report.ok()) return report;
+  StepReport checked = integrity_->check(state_);
+  if (!checked.ok()) return checked;
+  return report;
+}
+
+StepReport Simulation::advance_to(Real t, const std::atomic<bool>* stop) {
+  StepReport report;
+  report.dt = state_.last_dt;
+  while (state_.time < t) {
+    if (stop && stop->load(std::memory_order_relaxed)) {
+      report.status = StepStatus::Stopped;
+      return report;
+    }
+    report = step();
+    if (!report.ok()) return report;
+  }
+  return report;
+}
+
+std::vector<std::vector<Real>> Simulation::sample_probes() {
+  std::vector<std::vector<Real>> rows;
+  rows.reserve(probes_.size());
+  for (auto& probe : probes_) rows.push_back(probe->sample(state_, ctx_));
+  return rows;
+}
+
+FlowDiagnostics Simulation::diagnostics() const {
+  const Particles& p = state_.particles;
+  FlowDiagnostics d;
+  d.time = state_.time;
+  d.dt = state_.last_dt;
+  d.removed = state_.removed;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    const Real u2 = p.velocity[i].squaredNorm();
+    d.kinetic_energy += 0.5 * p.mass[i] * u2;
+    d.fluid_volume += p.mass[i] / p.density[i];
+    d.max_speed = std::max(d.max_speed, std::sqrt(u2));
+    ++d.fluid_particles;
+  }
+  return d;
+}
+
+void Simulation::fill_snapshot(Snapshot& out) const {
+  const Particles& p = state_.particles;
+  const std::size_t n = p.size();
+  out.resize(n);
+  out.time = state_.time;
+  out.step = state_.step;
+  out.dr0 = static_cast<float>(spec_.dr0);
+  out.rho0 = static_cast<float>(spec_.solver.rho0);
+  out.domain_min = {static_cast<float>(spec_.domain.min[0]), static_cast<float>(spec_.domain.min[1])};
+  out.domain_max = {static_cast<float>(spec_.domain.max[0]), static_cast<float>(spec_.domain.max[1])};
+  const Real rho0 = spec_.solver.rho0;
+  auto f = [&out](Field field) -> std::vector<float>& { return out.field(field); };
+  for (std::size_t i = 0; i < n; ++i) {
+    out.x[i] = static_cast<float>(p.position[i][0]);
+    out.y[i] = static_cast<float>(p.position[i][1]);
+    out.vx[i] = static_cast<float>(p.velocity[i][0]);
+    out.vy[i] = static_cast<float>(p.velocity[i][1]);
+    out.id[i] = p.id[i];
+    out.kind[i] = p.kind[i];
+    f(Field::Pressure)[i] = static_cast<float>(p.pressure[i]);
+    f(Field::Speed)[i] = static_cast<float>(p.velocity[i].norm());
+    f(Field::DensityError)[i] = static_cast<float>((p.density[i] - rho0) / rho0);
+    f(Field::EffectiveViscosity)[i] = static_cast<float>(p.nu_effective[i]);
+    f(Field::TurbulentViscosity)[i] = static_cast<float>(p.nu_turbulent[i]);
+    f(Field::SurfaceViscosity)[i] = static_cast<float>(p.nu_surface[i]);
+    f(Field::Ksps)[i] = static_cast<float>(p.k_sps[i]);
+    f(Field::SurfaceFlag)[i] = static_cast<float>(p.surface_weight[i]);
+    f(Field::Vorticity)[i] = static_cast<float>(p.vorticity[i]);
+    f(Field::KernelSum)[i] = static_cast<float>(p.kernel_sum[i]);
+  }
+  out.walls.clear();
+  for (const WallSpec& w : spec_.walls) {
+    std::vector<std::array<float, 2>> line;
+    for (const Vec2& q : w.points) line.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+    out.walls.push_back(std::move(line));
+  }
+  out.probes.clear();
+}
+
+}  // namespace overtop::solver

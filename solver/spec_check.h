@@ -1,0 +1,36 @@
+#pragma once
+// Checks a CaseSpec before anything is built from it: value ranges, geometry (fluid inside the
+// domain and clear of the walls, probes inside the domain), the sound speed against the
+// expected flow speed, the surface-viscosity options, and whether the particle count fits.
+// Problems name the preset key by JSON pointer, so app/ can report them against the file; this
+// file knows nothing of JSON.
+#include <string>
+#include <vector>
+
+#include "spec.h"
+
+namespace overtop::solver {
+
+struct SpecProblem {
+  std::string path;      // JSON pointer of the preset key, e.g. "/fluid/0/box"
+  std::string expected;  // "a box inside the domain [0, 0] to [1, 1] (m)"
+  std::string found;     // "[0, 0] to [2, 0.5]"
+};
+
+/// Largest case accepted; at about kBytesPerParticle each, 5e6 particles take ~2 GB.
+inline constexpr double kMaxParticles = 5.0e6;
+/// Rough memory per particle (SoA fields, neighbour grid, scheme scratch, snapshot copies).
+inline constexpr double kBytesPerParticle = 400.0;
+
+/// Particles the case will hold: fluid area / dr0² plus wall length × layers / dr0
+/// (layers 0 counts as ceil(2·h/dr0), enough to fill the support). 0 when dr0 <= 0.
+double estimated_particle_count(const CaseSpec& spec);
+
+/// Every problem found; empty when the spec can be run.
+///
+/// The fluid-wall test assumes blocks are filled cell-centred: lattice points at
+/// (i + 1/2)·dr0 from a box's lower-left corner (for a polygon, from its bounding box's),
+/// so fluid may touch a wall but no lattice point may lie closer than dr0/2 to it.
+std::vector<SpecProblem> check(const CaseSpec& spec);
+
+}  // namespace overtop::solver

@@ -1,0 +1,41 @@
+#pragma once
+// Constants of one run that every SPH stage reads: kernel, equation of state, gravity, spacing.
+#include "equation_of_state.h"
+#include "kernels.h"
+#include "neighbor_grid.h"
+#include "particles.h"
+#include "spec.h"
+
+namespace overtop::solver {
+
+struct SphContext {
+  Kernel kernel;
+  EquationOfState eos;
+  Vec2 gravity;
+  Real dr0;
+  Real eta2;  // (0.1 h)², keeps pairwise terms finite at r → 0
+  Real support2;
+};
+
+inline SphContext make_context(const CaseSpec& spec) {
+  const Real h = spec.solver.h_over_dr0 * spec.dr0;
+  const Kernel kernel(spec.solver.kernel, h);
+  return SphContext{kernel, EquationOfState(spec.solver.rho0, resolved_sound_speed(spec)),
+                    spec.gravity, spec.dr0, 0.01 * h * h, kernel.support() * kernel.support()};
+}
+
+// Calls f(j, r_ij, |r_ij|) for each particle j ≠ i inside the kernel support of i.
+template <class F>
+inline void for_each_neighbour(const Particles& p, const NeighborGrid& grid, const SphContext& ctx,
+                               Index i, F&& f) {
+  const Vec2 xi = p.position[static_cast<std::size_t>(i)];
+  grid.for_each_candidate(xi, [&](Index j) {
+    if (j == i) return;
+    const Vec2 rij = xi - p.position[static_cast<std::size_t>(j)];
+    const Real r2 = rij.squaredNorm();
+    if (r2 >= ctx.support2) return;
+    f(j, rij, std::sqrt(r2));
+  });
+}
+
+}  // namespace overtop::solver

@@ -1,0 +1,27 @@
+#include "surface_viscosity.h"
+
+#include "kernel_sum.h"
+
+namespace overtop::solver {
+
+void apply_surface_viscosity(Particles& p, const SurfaceViscositySpec& spec, Real nu_s, Real nu_w) {
+  const Index n = static_cast<Index>(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!is_fluid(p.kind[ui])) {
+      p.surface_weight[ui] = 0.0;
+      p.nu_surface[ui] = 0.0;
+      p.nu_effective[ui] = nu_w;
+      continue;
+    }
+    const Real w = spec.criterion == SurfaceCriterion::KernelSum
+                       ? surface_weight_from_kernel_sum(p.kernel_sum[ui], spec.ramp_full, spec.ramp_none)
+                       : (p.position_divergence[ui] < spec.divergence_threshold ? 1.0 : 0.0);
+    p.surface_weight[ui] = w;
+    p.nu_surface[ui] = w * nu_s;
+    p.nu_effective[ui] = nu_w + p.nu_turbulent[ui] + p.nu_surface[ui];
+  }
+}
+
+}  // namespace overtop::solver

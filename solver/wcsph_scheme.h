@@ -1,0 +1,38 @@
+#pragma once
+// Weakly compressible SPH: Tait equation of state, δ-SPH density diffusion (Fourtakas 2019),
+// laminar + SPS (+ surface) viscosity or Monaghan artificial viscosity, Adami walls, symplectic
+// or Verlet (Monaghan 1994) time integration.
+#include "neighbor_grid.h"
+#include "particle_sort.h"
+#include "scheme.h"
+#include "sph_context.h"
+#include "time_step_control.h"
+#include "viscosity_fields.h"
+
+namespace overtop::solver {
+
+class WcsphScheme final : public Scheme {
+ public:
+  WcsphScheme(const CaseSpec& spec, const State& initial);
+  StepReport step(State& state) override;
+
+  const SphContext& context() const { return ctx_; }
+
+ private:
+  // Everything that depends on the current positions: fields, then dρ/dt and du/dt.
+  FlowExtremes evaluate(Particles& p);
+  void compute_rates(Particles& p);
+  Real next_dt(const FlowExtremes& f) const;
+  void symplectic_step(State& state);
+  void verlet_step(State& state);
+
+  SolverSpec solver_;
+  SphContext ctx_;
+  ViscositySettings viscosity_;
+  NeighborGrid grid_;
+  GridBounds bounds_;
+  Real surface_y_;              // reference height of the hydrostatic density (Fourtakas)
+  std::vector<Real> rho_hydro_; // scratch: hydrostatic density at each particle's height
+};
+
+}  // namespace overtop::solver
