@@ -1,0 +1,421 @@
+#include "spec_check.h"
+
+#include "case_builder.h"
+#include "geometry.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <optional>
+
+namespace overtop::solver {
+namespace {
+
+// Shortest text that reads back as the same double: -0.01 prints as "-0.01", as the user wrote it.
+std::string num(Real x) {
+  char buffer[32];
+  auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+// Three significant digits, for estimates.
+std::string approx(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
+}
+
+// Built with += : "[" + std::string&& trips GCC 12's -Wrestrict false positive (bug 105329).
+std::string point(const Vec2& p) {
+  std::string text = "[";
+  text += num(p.x());
+  text += ", ";
+  text += num(p.y());
+  return text + "]";
+}
+std::string box_text(const Box& b) { return point(b.min) + " to " + point(b.max); }
+
+std::string count_text(std::size_t n, const char* noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string index_path(const std::string& parent, std::size_t i) {
+  return parent + "/" + std::to_string(i);
+}
+
+Real cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+Real polygon_area(const std::vector<Vec2>& poly) {
+  Real twice = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) twice += cross(poly[i], poly[(i + 1) % poly.size()]);
+  return 0.5 * std::abs(twice);
+}
+
+Real polyline_length(const std::vector<Vec2>& points) {
+  Real length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
+Real distance_to_outline(const Vec2& p, const std::vector<Vec2>& poly) {
+  Real d = distance_to_polyline(p, poly);
+  return std::min(d, distance_to_segment(p, poly.back(), poly.front()));
+}
+
+// A fluid block as a polygon (a box is its four corners), with the pointer of its key.
+struct Block {
+  std::vector<Vec2> outline;
+  bool is_box = false;
+  std::string path;
+};
+
+bool valid_block(const FluidSpec& f) {
+  if (f.box.has_value() == !f.polygon.empty()) return false;  // exactly one of the two
+  if (f.box) return (f.box->min.array() < f.box->max.array()).all();
+  return f.polygon.size() >= 3 && polygon_area(f.polygon) > 0.0;
+}
+
+Block to_block(const FluidSpec& f, const std::string& path) {
+  if (f.box) {
+    const Vec2& lo = f.box->min;
+    const Vec2& hi = f.box->max;
+    return {{lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())}, true, path + "/box"};
+  }
+  return {f.polygon, false, path + "/polygon"};
+}
+
+struct Bounds {
+  Vec2 lo, hi;
+};
+
+Bounds bounds(const std::vector<Vec2>& points) {
+  Bounds b{points.front(), points.front()};
+  for (const Vec2& p : points) {
+    b.lo = b.lo.cwiseMin(p);
+    b.hi = b.hi.cwiseMax(p);
+  }
+  return b;
+}
+
+// Why fluid lattice points (as fill_fluid lays them) clash with the wall segment ab, or nothing:
+// a point closer than dr0/2 to the segment; a point within the band on the segment's
+// right-hand side where layer_wall puts `layers` rows of wall particles; or the segment running
+// through the block's interior (a wall along a lattice mid-line keeps exactly dr0/2 from every
+// point, yet still splits the block). Only the lattice window around the segment is visited.
+std::optional<std::string> wall_hit(const Block& block, const Vec2& a, const Vec2& b, Real dr0,
+                                    int layers) {
+  // Cell-centred filling puts the first point dr0/2 inside a block edge that lies on a wall;
+  // the tolerance keeps that touching case from failing on rounding.
+  const Real clearance = 0.5 * dr0 * (1.0 - 1e-6);
+  const Real band = layers * dr0 + clearance;
+  const Real length = (b - a).norm();
+  const Vec2 along = (b - a) / length;
+  const Vec2 right(along.y(), -along.x());
+  Bounds box = bounds(block.outline);
+  // Same column and row counts as fill_fluid.
+  const long long nx = static_cast<long long>(std::floor((box.hi.x() - box.lo.x()) / dr0 + 1e-9));
+  const long long ny = static_cast<long long>(std::floor((box.hi.y() - box.lo.y()) / dr0 + 1e-9));
+  const Vec2 lo = a.cwiseMin(b).array() - band;
+  const Vec2 hi = a.cwiseMax(b).array() + band;
+  auto first = [dr0](Real from, Real origin) {
+    return std::max<long long>(0, static_cast<long long>(std::floor((from - origin) / dr0 - 0.5)));
+  };
+  for (long long j = first(lo.y(), box.lo.y()); j < ny; ++j) {
+    const Real y = box.lo.y() + (static_cast<Real>(j) + 0.5) * dr0;
+    if (y > hi.y()) break;
+    for (long long i = first(lo.x(), box.lo.x()); i < nx; ++i) {
+      const Real x = box.lo.x() + (static_cast<Real>(i) + 0.5) * dr0;
+      if (x > hi.x()) break;
+      const Vec2 p(x, y);
+      if (!block.is_box && !inside_polygon(p, block.outline)) continue;
+      const Real d = distance_to_segment(p, a, b);
+      if (d < clearance) return "a wall within " + num(d) + " m of the fluid point " + point(p);
+      const Real t = (p - a).dot(along);
+      const Real side = (p - a).dot(right);
+      if (t >= 0.0 && t <= length && side > 0.0 && side < band)
+        return "the fluid point " + point(p) + " among the wall's particles, " + num(side) +
+               " m on its right-hand side (a wall lays its layers on the right, walking from its"
+               " first point to its last: reverse its points?)";
+    }
+  }
+  const int samples = static_cast<int>(std::ceil(length / (0.25 * dr0)));
+  for (int k = 0; k <= samples; ++k) {
+    const Vec2 p = a + (b - a) * (static_cast<Real>(k) / samples);
+    if (inside_polygon(p, block.outline) && distance_to_outline(p, block.outline) > 0.25 * dr0)
+      return "a wall crossing it at " + point(p);
+  }
+  return std::nullopt;
+}
+
+class Checker {
+ public:
+  explicit Checker(const CaseSpec& spec) : spec_(spec) {}
+
+  std::vector<SpecProblem> run() {
+    check_scalars();
+    check_solver();
+    check_surface_viscosity();
+    bool domain_ok = check_domain();
+    bool walls_ok = check_walls();
+    bool fluid_ok = check_fluid(domain_ok);
+    bool count_ok = check_particle_count();
+    if (walls_ok && fluid_ok && count_ok && spec_.dr0 > 0.0) check_fluid_clear_of_walls();
+    check_probes(domain_ok);
+    return std::move(problems_);
+  }
+
+ private:
+  void add(std::string path, std::string expected, std::string found) {
+    problems_.push_back({std::move(path), std::move(expected), std::move(found)});
+  }
+  void need(bool ok, const char* path, const char* expected, Real found) {
+    if (!ok) add(path, expected, num(found));
+  }
+
+  void check_scalars() {
+    need(spec_.dr0 > 0.0, "/dr0", "a number > 0 (m)", spec_.dr0);
+    need(spec_.duration > 0.0, "/duration", "a number > 0 (s)", spec_.duration);
+    need(spec_.noise_window_start >= 0.0 && spec_.noise_window_start <= std::max(spec_.duration, 0.0),
+         "/metrics/noise_window_start", "a number in [0, duration] (s)", spec_.noise_window_start);
+    if (spec_.initial_wave_amplitude != 0.0)
+      need(spec_.initial_wave_length > 0.0, "/initial_wave/length",
+           "a number > 0 (m) when the amplitude is not 0", spec_.initial_wave_length);
+    need(spec_.turbulence.cs >= 0.0 && spec_.turbulence.cs <= 1.0, "/turbulence/cs",
+         "a number in [0, 1]", spec_.turbulence.cs);
+  }
+
+  void check_solver() {
+    const SolverSpec& s = spec_.solver;
+    need(s.h_over_dr0 >= 1.0 && s.h_over_dr0 <= 3.0, "/solver/h_over_dr0", "a number in [1, 3]", s.h_over_dr0);
+    need(s.cfl > 0.0 && s.cfl <= 1.0, "/solver/cfl", "a number in (0, 1]", s.cfl);
+    need(s.rho0 > 0.0, "/solver/rho0", "a number > 0 (kg/m^3)", s.rho0);
+    need(s.nu_water >= 0.0, "/solver/nu_water", "a number >= 0 (m^2/s)", s.nu_water);
+    need(s.dt_max > 0.0, "/solver/dt_max", "a number > 0 (s)", s.dt_max);
+    need(s.verlet_euler_every >= 1, "/solver/verlet_euler_every", "an integer >= 1", s.verlet_euler_every);
+    need(s.alpha >= 0.0 && s.alpha <= 1.0, "/solver/alpha", "a number in [0, 1]", s.alpha);
+    need(s.density_diffusion.delta >= 0.0 && s.density_diffusion.delta <= 1.0,
+         "/solver/density_diffusion/delta", "a number in [0, 1]", s.density_diffusion.delta);
+    need(s.ppe.tolerance > 0.0 && s.ppe.tolerance < 1.0, "/solver/ppe/tolerance", "a number in (0, 1)",
+         s.ppe.tolerance);
+    need(s.ppe.max_iterations >= 1, "/solver/ppe/max_iterations", "an integer >= 1", s.ppe.max_iterations);
+    need(s.ppe.dirichlet_threshold > 0.0 && s.ppe.dirichlet_threshold <= 1.1,
+         "/solver/ppe/dirichlet_threshold", "a kernel sum in (0, 1.1]", s.ppe.dirichlet_threshold);
+    need(s.ppe.mix >= 0.0 && s.ppe.mix <= 1.0, "/solver/ppe/mix", "a number in [0, 1]", s.ppe.mix);
+    need(s.shifting.coefficient >= 0.0, "/solver/shifting/coefficient", "a number >= 0",
+         s.shifting.coefficient);
+    check_sound_speed();
+  }
+
+  // WCSPH keeps density errors near 1 % only if c0 >= 10 U (Monaghan 1994); the dam-break
+  // estimate U = sqrt(2 g H) bounds the speed a column of height H can reach.
+  void check_sound_speed() {
+    Real c0 = spec_.solver.c0;
+    if (c0 < 0.0) {
+      add("/solver/c0", "0 (automatic) or a number > 0 (m/s)", num(c0));
+      return;
+    }
+    if (c0 == 0.0) return;
+    Real height = fluid_height(spec_);
+    Real speed = std::sqrt(2.0 * spec_.gravity.norm() * std::max(height, 0.0));
+    if (c0 < 10.0 * speed)
+      add("/solver/c0",
+          "0 (automatic) or at least 10 sqrt(2 g H) = " + approx(10.0 * speed) + " m/s (H = " +
+              approx(height) + " m)",
+          num(c0));
+  }
+
+  void check_surface_viscosity() {
+    const SurfaceViscositySpec& sv = spec_.surface_viscosity;
+    if (sv.nu && sv.coefficient)
+      add("/surface_viscosity", "\"nu\" or \"coefficient\", not both", "both");
+    else if (sv.enabled && !sv.nu && !sv.coefficient)
+      add("/surface_viscosity", "\"nu\" (m^2/s) or \"coefficient\" when enabled", "neither");
+    if (sv.nu) need(*sv.nu >= 0.0, "/surface_viscosity/nu", "a number >= 0 (m^2/s)", *sv.nu);
+    if (sv.coefficient) {
+      need(*sv.coefficient >= 0.0, "/surface_viscosity/coefficient", "a number >= 0", *sv.coefficient);
+      need(sv.reference_depth > 0.0, "/surface_viscosity/reference_depth",
+           "a number > 0 (m) when \"coefficient\" is given", sv.reference_depth);
+    }
+    if (!(sv.ramp_full >= 0.0 && sv.ramp_full < sv.ramp_none))
+      add("/surface_viscosity/ramp", "[lambda_full, lambda_none] with 0 <= lambda_full < lambda_none",
+          point(Vec2(sv.ramp_full, sv.ramp_none)));
+    need(sv.divergence_threshold > 0.0 && sv.divergence_threshold <= 2.0,
+         "/surface_viscosity/divergence_threshold", "a number in (0, 2]", sv.divergence_threshold);
+  }
+
+  bool check_domain() {
+    if ((spec_.domain.min.array() < spec_.domain.max.array()).all()) return true;
+    add("/domain", "min < max in x and y (m)",
+        "min " + point(spec_.domain.min) + ", max " + point(spec_.domain.max));
+    return false;
+  }
+
+  bool inside_domain(const Vec2& p) const {
+    // Blocks usually end exactly on the domain edge; allow for rounding there.
+    Real slack = 1e-9 * (spec_.domain.max - spec_.domain.min).norm();
+    return (p.array() >= spec_.domain.min.array() - slack).all() &&
+           (p.array() <= spec_.domain.max.array() + slack).all();
+  }
+
+  bool check_walls() {
+    bool ok = true;
+    for (std::size_t w = 0; w < spec_.walls.size(); ++w) {
+      const WallSpec& wall = spec_.walls[w];
+      std::string path = index_path("/walls", w);
+      if (wall.points.size() < 2) {
+        add(path + "/points", "at least 2 points [[x, y], ...]", count_text(wall.points.size(), "point"));
+        ok = false;
+      }
+      for (std::size_t k = 1; k < wall.points.size(); ++k) {
+        if (wall.points[k] == wall.points[k - 1]) {
+          add(index_path(path + "/points", k), "a point different from the one before", point(wall.points[k]));
+          ok = false;
+        }
+      }
+      if (wall.layers < 0) {
+        add(path + "/layers", "an integer >= 0 (0: enough to fill the kernel support)",
+            std::to_string(wall.layers));
+        ok = false;
+      }
+    }
+    return ok;
+  }
+
+  bool check_fluid(bool domain_ok) {
+    if (spec_.fluid.empty()) {
+      add("/fluid", "at least one fluid block", "none");
+      return false;
+    }
+    bool ok = true;
+    for (std::size_t i = 0; i < spec_.fluid.size(); ++i) {
+      const FluidSpec& f = spec_.fluid[i];
+      std::string path = index_path("/fluid", i);
+      if (f.box && !f.polygon.empty()) {
+        add(path, "either \"box\" or \"polygon\"", "both");
+      } else if (!f.box && f.polygon.empty()) {
+        add(path, "either \"box\" or \"polygon\"", "neither");
+      } else if (f.box && !valid_block(f)) {
+        add(path + "/box", "min < max in x and y (m)", "min " + point(f.box->min) + ", max " + point(f.box->max));
+      } else if (!f.box && f.polygon.size() < 3) {
+        add(path + "/polygon", "at least 3 points [[x, y], ...]", count_text(f.polygon.size(), "point"));
+      } else if (!f.box && !valid_block(f)) {
+        add(path + "/polygon", "a polygon with an area > 0", "an area of 0");
+      }
+      if (!valid_block(f)) {
+        ok = false;
+        continue;
+      }
+      if (!domain_ok) continue;
+      const std::string domain = box_text(spec_.domain);
+      if (f.box) {
+        if (!inside_domain(f.box->min) || !inside_domain(f.box->max)) {
+          add(path + "/box", "a box inside the domain " + domain + " (m)", box_text(*f.box));
+          ok = false;
+        }
+        continue;
+      }
+      for (std::size_t k = 0; k < f.polygon.size(); ++k) {
+        if (!inside_domain(f.polygon[k])) {
+          add(index_path(path + "/polygon", k), "a point inside the domain " + domain + " (m)",
+              point(f.polygon[k]));
+          ok = false;
+          break;
+        }
+      }
+    }
+    return ok;
+  }
+
+  bool check_particle_count() {
+    if (!(spec_.dr0 > 0.0)) return false;
+    double count = estimated_particle_count(spec_);
+    if (count <= kMaxParticles) return true;
+    add("/dr0",
+        "a spacing giving at most " + approx(kMaxParticles) + " particles (" +
+            approx(kMaxParticles * kBytesPerParticle / 1e9) + " GB at " + approx(kBytesPerParticle) +
+            " B each)",
+        num(spec_.dr0) + " (about " + approx(count) + " particles, " +
+            approx(count * kBytesPerParticle / 1e9) + " GB)");
+    return false;
+  }
+
+  void check_fluid_clear_of_walls() {
+    for (std::size_t i = 0; i < spec_.fluid.size(); ++i) {
+      Block block = to_block(spec_.fluid[i], index_path("/fluid", i));
+      std::optional<std::string> hit;
+      for (std::size_t w = 0; w < spec_.walls.size() && !hit; ++w) {
+        const std::vector<Vec2>& pts = spec_.walls[w].points;
+        for (std::size_t k = 1; k < pts.size() && !hit; ++k) {
+          const int layers = spec_.walls[w].layers > 0 ? spec_.walls[w].layers : default_wall_layers(spec_);
+          hit = wall_hit(block, pts[k - 1], pts[k], spec_.dr0, layers);
+          if (hit) *hit += " (wall " + std::to_string(w) + ", segment " + std::to_string(k - 1) + ")";
+        }
+      }
+      if (hit)
+        add(block.path,
+            "fluid clear of the walls (no lattice point closer than dr0/2 = " + num(0.5 * spec_.dr0) +
+                " m to a wall)",
+            *hit);
+    }
+  }
+
+  void check_probes(bool domain_ok) {
+    const std::string domain = box_text(spec_.domain);
+    for (std::size_t i = 0; i < spec_.probes.size(); ++i) {
+      const ProbeSpec& probe = spec_.probes[i];
+      std::string path = index_path("/probes", i);
+      if (probe.name.empty()) add(path + "/name", "a non-empty name", "\"\"");
+      for (std::size_t j = 0; j < i; ++j) {
+        if (!probe.name.empty() && spec_.probes[j].name == probe.name) {
+          add(path + "/name", "a name no earlier probe uses", "\"" + probe.name + "\" (also probe " +
+                                                                  std::to_string(j) + ")");
+          break;
+        }
+      }
+      switch (probe.type) {
+        case ProbeType::Pressure:
+        case ProbeType::SurgeFront:
+          if (domain_ok && !inside_domain(probe.position))
+            add(path + "/position", "a point inside the domain " + domain + " (m)", point(probe.position));
+          break;
+        case ProbeType::WaveGauge:
+        case ProbeType::OvertoppingGate:
+          if (domain_ok && !inside_domain(Vec2(probe.x, spec_.domain.min.y())))
+            add(path + "/x",
+                "an x inside the domain [" + num(spec_.domain.min.x()) + ", " + num(spec_.domain.max.x()) +
+                    "] (m)",
+                num(probe.x));
+          break;
+        case ProbeType::Runup: break;
+      }
+      if (probe.type == ProbeType::SurgeFront && probe.direction != 1.0 && probe.direction != -1.0)
+        add(path + "/direction", "1 (front runs to +x) or -1 (to -x)", num(probe.direction));
+    }
+  }
+
+  const CaseSpec& spec_;
+  std::vector<SpecProblem> problems_;
+};
+
+}  // namespace
+
+double estimated_particle_count(const CaseSpec& spec) {
+  if (!(spec.dr0 > 0.0)) return 0.0;
+  double area = 0.0;
+  for (const FluidSpec& f : spec.fluid) {
+    if (f.box) area += (f.box->max - f.box->min).cwiseMax(0.0).prod();
+    else if (f.polygon.size() >= 3) area += polygon_area(f.polygon);
+  }
+  double wall_particles = 0.0;
+  for (const WallSpec& w : spec.walls) {
+    double layers = w.layers > 0 ? w.layers : default_wall_layers(spec);
+    wall_particles += (polyline_length(w.points) / spec.dr0 + 1.0) * layers;
+  }
+  return area / (spec.dr0 * spec.dr0) + wall_particles;
+}
+
+std::vector<SpecProblem> check(const CaseSpec& spec) { return Checker(spec).run(); }
+
+}  // namespace overtop::solver
