@@ -1,10 +1,107 @@
-// overtop: run, compare and check SPH presets.
+// overtop: run, compare and check SPH presets. Exit codes: 0 done, 1 run failed,
+// 2 bad input (preset, --set, output folder), 130 interrupted.
+#include <omp.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+
+#include "app/interrupt.h"
+#include "app/preset_loader.h"
+#include "app/run_case.h"
+#include "app/run_folder.h"
+
+namespace {
+
+using namespace overtop::app;
+
+constexpr int kExitFailed = 1;
+constexpr int kExitBadInput = 2;
+constexpr int kExitInterrupted = 130;
+
+// Idle OpenMP threads must sleep, not spin: two cores are shared with llvmpipe and x264
+// (DESIGN §3). libgomp reads OMP_WAIT_POLICY once, before main, so set it and re-execute.
+void ensure_passive_openmp(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY")) return;
+  setenv("OMP_WAIT_POLICY", "passive", 1);
+  execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
+}
+
+int check_presets(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+  int bad = 0;
+  for (const std::string& f : files) {
+    LoadResult r = load_preset(f, sets);
+    if (r.ok()) {
+      std::cout << f << ": ok (" << r.preset->spec.name << ")\n";
+    } else {
+      std::cerr << format_problems(r.problems);
+      ++bad;
+    }
+  }
+  return bad ? kExitBadInput : 0;
+}
+
+int run_preset(const std::string& file, const std::vector<std::string>& sets, const RunOptions& options) {
+  LoadResult r = load_preset(file, sets);
+  if (!r.ok()) {
+    std::cerr << format_problems(r.problems);
+    return kExitBadInput;
+  }
+  RunOutcome outcome;
+  try {
+    outcome = run_case(*r.preset, options);
+  } catch (const RunFolderError& e) {
+    std::cerr << "overtop: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "overtop: run failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  if (!options.quiet || outcome.status != RunStatus::Completed)
+    std::cerr << "overtop: " << status_name(outcome.status) << (outcome.message.empty() ? "" : ": ")
+              << outcome.message << "; results in " << outcome.folder.string() << "\n";
+  switch (outcome.status) {
+    case RunStatus::Completed: return 0;
+    case RunStatus::Interrupted: return kExitInterrupted;
+    case RunStatus::Failed: return kExitFailed;
+  }
+  return kExitFailed;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Overtop: SPH simulation of coastal free-surface flows"};
+  ensure_passive_openmp(argv);
+  install_interrupt_handler();  // before any thread starts, so every thread inherits it
+
+  CLI::App app{"Overtop: SPH simulation of coastal free-surface flows, rendered headless"};
   app.require_subcommand(1);
-  app.add_subcommand("run", "Run a preset into a run folder");
+
+  std::vector<std::string> sets;
+  int threads = 0;
+  RunOptions options;
+  std::string out_dir;
+
+  CLI::App* run = app.add_subcommand("run", "Run a preset into a run folder (out/<name>/)");
+  std::string preset;
+  run->add_option("preset", preset, "Preset JSON file (see cases/)")->required();
+  run->add_option("--out", out_dir, "Run folder (default out/<name>/, numbered if it exists)");
+  run->add_flag("--overwrite", options.overwrite, "Allow --out to name a folder that is not empty");
+  run->add_option("--set", sets, "Override a preset value: key.path=value (repeatable)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 256));
+  run->add_flag("--quiet", options.quiet, "No progress line");
+
+  CLI::App* check = app.add_subcommand("check", "Validate presets; print every problem; run nothing");
+  std::vector<std::string> check_files;
+  check->add_option("presets", check_files, "Preset JSON files")->required();
+  check->add_option("--set", sets, "Override a preset value: key.path=value (repeatable)");
+
   CLI11_PARSE(app, argc, argv);
-  return 0;
+  if (threads > 0) omp_set_num_threads(threads);
+  if (!out_dir.empty()) options.out = out_dir;
+
+  if (*check) return check_presets(check_files, sets);
+  if (*run) return run_preset(preset, sets, options);
+  return kExitBadInput;
 }

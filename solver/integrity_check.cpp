@@ -8,7 +8,7 @@
 namespace overtop::solver {
 
 IntegrityCheck::IntegrityCheck(const CaseSpec& spec, Real first_dt)
-    : domain_(spec.domain), open_(spec.open_sides), min_dt_(1e-4 * first_dt) {
+    : domain_(spec.domain), open_(spec.open_sides), margin_(0.5 * spec.dr0), min_dt_(1e-4 * first_dt) {
   for (const WallSpec& w : spec.walls) {
     const int layers = w.layers > 0 ? w.layers : default_wall_layers(spec);
     for (std::size_t s = 0; s + 1 < w.points.size(); ++s) {
@@ -53,8 +53,13 @@ StepReport IntegrityCheck::check(State& state) const {
     if (!std::isfinite(p.density[i]) || p.density[i] <= 0.0)
       return failure(StepStatus::NonFinite, "density is not finite and positive " + where(state, i));
 
-    const bool out_left = x[0] < domain_.min[0], out_right = x[0] > domain_.max[0];
-    const bool out_bottom = x[1] < domain_.min[1], out_top = x[1] > domain_.max[1];
+    // Closed sides are usually wall lines, which fluid may touch: only past half a spacing
+    // beyond them has it left. Open sides remove a particle as soon as it crosses.
+    const Real m = margin_;
+    const bool out_left = x[0] < domain_.min[0] - (open_.left ? 0.0 : m);
+    const bool out_right = x[0] > domain_.max[0] + (open_.right ? 0.0 : m);
+    const bool out_bottom = x[1] < domain_.min[1] - (open_.bottom ? 0.0 : m);
+    const bool out_top = x[1] > domain_.max[1] + (open_.top ? 0.0 : m);
     if (out_left || out_right || out_bottom || out_top) {
       const bool through_open = (out_left && open_.left) || (out_right && open_.right) ||
                                 (out_bottom && open_.bottom) || (out_top && open_.top);

@@ -23,6 +23,7 @@ class IntegrityCheck {
   std::vector<Segment> segments_;
   Box domain_;
   OpenSides open_;
+  Real margin_;
   Real min_dt_;
 };
 

@@ -1,0 +1,150 @@
+#include "run_case.h"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "app/interrupt.h"
+#include "app/progress.h"
+#include "app/render_thread.h"
+#include "app/run_folder.h"
+#include "app/run_recorder.h"
+#include "app/snapshot_queue.h"
+#include "render/colormap.h"
+#include "render/default_range.h"
+#include "solver/simulation.h"
+
+namespace overtop::app {
+
+namespace fs = std::filesystem;
+
+const char* status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Interrupted: return "interrupted";
+    case RunStatus::Failed: return "failed";
+  }
+  return "failed";
+}
+
+render::RenderSpec resolve_render_spec(const Preset& preset) {
+  render::RenderSpec spec = preset.output.render;
+  if (!preset.output.range_given) {
+    render::PhysicalScales scales;
+    scales.rho0 = preset.spec.solver.rho0;
+    scales.g = preset.spec.gravity.norm();
+    scales.height = solver::fluid_height(preset.spec);
+    scales.nu_s = solver::resolved_surface_viscosity(preset.spec);
+    scales.nu_w = preset.spec.solver.nu_water;
+    scales.dr0 = preset.spec.dr0;
+    const bool log = spec.range.log;
+    spec.range = render::default_range(spec.field, scales);
+    spec.range.log = spec.range.log || log;
+  }
+  return spec;
+}
+
+render::OverlayInfo overlay_info(const Preset& preset, const std::string& label) {
+  render::OverlayInfo info;
+  info.case_name = preset.spec.name;
+  info.scheme = preset.spec.solver.scheme == solver::SchemeKind::Isph ? "ISPH" : "WCSPH";
+  info.surface_viscosity = preset.spec.surface_viscosity.enabled;
+  info.label = label;
+  return info;
+}
+
+namespace {
+
+void write_json(const fs::path& path, const nlohmann::json& j) {
+  std::ofstream f(path);
+  f << j.dump(2) << '\n';
+  if (!f) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+}  // namespace
+
+RunOutcome run_case(const Preset& preset, const RunOptions& options) {
+  const solver::CaseSpec& spec = preset.spec;
+  RunOutcome outcome;
+  outcome.folder = prepare_run_folder(options.base, spec.name, options.out, options.overwrite);
+  write_json(outcome.folder / "resolved.json", preset.resolved);
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  solver::Simulation sim(spec);
+  RunRecorder recorder(outcome.folder, sim);
+
+  // Three buffers: one being filled, one being drawn, one waiting — enough to overlap the two
+  // threads without holding many particle sets in memory.
+  SnapshotQueue queue(3);
+  std::unique_ptr<RenderThread> renderer;
+  const OutputSpec& out = preset.output;
+  if (out.video || out.png || out.vtk)
+    renderer = std::make_unique<RenderThread>(
+        FrameJob{outcome.folder, out, resolve_render_spec(preset), overlay_info(preset, options.label)}, queue);
+
+  Progress progress(spec.duration, !options.quiet);
+  solver::StepReport report;
+  outcome.status = RunStatus::Completed;
+  const double interval = out.interval();
+  for (long k = 0;; ++k) {
+    const double instant = static_cast<double>(k) * interval;
+    if (instant > spec.duration + 1e-12) break;
+    report = sim.advance_to(instant, &interrupt_flag());
+    if (report.status == solver::StepStatus::Stopped) {
+      outcome.status = RunStatus::Interrupted;
+      outcome.message = "interrupted at t = " + std::to_string(sim.state().time) + " s";
+      break;
+    }
+    if (!report.ok()) {
+      outcome.status = RunStatus::Failed;
+      outcome.message = report.message;
+      break;
+    }
+    std::vector<solver::ProbeReading> readings = recorder.record(sim, report);
+    if (renderer) {
+      std::unique_ptr<solver::Snapshot> snapshot = queue.acquire();
+      if (!snapshot) break;  // the render thread failed: join() below says why
+      sim.fill_snapshot(*snapshot);
+      snapshot->probes = std::move(readings);
+      queue.push(std::move(snapshot));
+    }
+    progress.update(sim.state().time, sim.state().particles.size(), sim.state().last_dt);
+  }
+  progress.done();
+
+  queue.finish();
+  if (renderer) {
+    try {
+      renderer->join();
+      outcome.frames = renderer->frames();
+    } catch (const std::exception& e) {
+      outcome.status = RunStatus::Failed;
+      outcome.message = std::string("rendering failed: ") + e.what();
+    }
+  }
+
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const solver::State& state = sim.state();
+  const std::size_t fluid = state.fluid_count();
+  nlohmann::json summary;
+  summary["case"] = spec.name;
+  summary["scheme"] = spec.solver.scheme == solver::SchemeKind::Isph ? "isph" : "wcsph";
+  summary["particles"] = {{"fluid", fluid}, {"wall", state.particles.size() - fluid}};
+  summary["steps"] = state.step;
+  summary["sim_time_s"] = state.time;
+  summary["wall_time_s"] = wall;
+  summary["particle_steps_per_s"] =
+      wall > 0.0 ? static_cast<double>(state.particles.size()) * static_cast<double>(state.step) / wall : 0.0;
+  summary["status"] = status_name(outcome.status);
+  if (!outcome.message.empty()) summary["message"] = outcome.message;
+  summary["surface_viscosity"] = {{"enabled", spec.surface_viscosity.enabled},
+                                  {"nu_s_m2_per_s", sim.surface_viscosity()}};
+  summary["sound_speed_m_per_s"] = sim.context().eos.c0();
+  summary["frames"] = outcome.frames;
+  summary["metrics"] = recorder.metrics();
+  write_json(outcome.folder / "summary.json", summary);
+  return outcome;
+}
+
+}  // namespace overtop::app

@@ -1,0 +1,90 @@
+#include "run_recorder.h"
+
+#include <algorithm>
+
+#include "solver/spec.h"
+
+namespace overtop::app {
+
+namespace fs = std::filesystem;
+
+RunRecorder::RunRecorder(const fs::path& run_dir, const solver::Simulation& sim)
+    : window_start_(sim.spec().noise_window_start) {
+  const solver::CaseSpec& spec = sim.spec();
+  if (!sim.probes().empty()) fs::create_directories(run_dir / "probes");
+  for (const auto& probe : sim.probes()) {
+    std::vector<std::string> header{"t [s]"};
+    for (const auto& c : probe->columns()) header.push_back(c.name + " [" + c.unit + "]");
+    probe_csvs_.push_back(std::make_unique<CsvWriter>(run_dir / "probes" / (probe->name() + ".csv"), header));
+  }
+  diagnostics_csv_ = std::make_unique<CsvWriter>(
+      run_dir / "diagnostics.csv",
+      std::vector<std::string>{"t [s]", "dt [s]", "kinetic_energy [J/m]", "fluid_volume [m^2]",
+                               "max_speed [m/s]", "particles [-]", "removed [-]",
+                               "surface_velocity_rms [m/s]", "surface_pressure_rms [-]",
+                               "surface_particles [-]", "detached [-]", "surface_level_rms [m]",
+                               "ppe_iterations [-]", "ppe_residual [-]", "ppe_solve_time [s]"});
+  // The reference depth of the pressure noise: the preset's, or the fluid's height span.
+  const double d = spec.surface_viscosity.reference_depth > 0.0 ? spec.surface_viscosity.reference_depth
+                                                                : solver::fluid_height(spec);
+  noise_settings_.reference_depth = d;
+  noise_settings_.pressure_on_first_interior_layer = spec.solver.scheme == solver::SchemeKind::Isph;
+}
+
+std::vector<solver::ProbeReading> RunRecorder::record(solver::Simulation& sim, const solver::StepReport& last) {
+  const double t = sim.state().time;
+  std::vector<solver::ProbeReading> readings;
+  const auto rows = sim.sample_probes();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    std::vector<double> values{t};
+    values.insert(values.end(), rows[k].begin(), rows[k].end());
+    probe_csvs_[k]->row(values);
+    const auto columns = sim.probes()[k]->columns();
+    for (std::size_t c = 0; c < columns.size() && c < rows[k].size(); ++c)
+      readings.push_back({sim.probes()[k]->name(), columns[c].name, columns[c].unit, rows[k][c]});
+  }
+
+  const solver::FlowDiagnostics d = sim.diagnostics();
+  const solver::NoiseMetrics noise = solver::measure_noise(sim.state(), sim.context(), noise_settings_);
+  diagnostics_csv_->row({t, d.dt, d.kinetic_energy, d.fluid_volume, d.max_speed,
+                         static_cast<double>(d.fluid_particles), static_cast<double>(d.removed),
+                         noise.surface_velocity_rms, noise.surface_pressure_rms,
+                         static_cast<double>(noise.surface_particles), static_cast<double>(noise.detached),
+                         noise.surface_level_rms, static_cast<double>(last.iterations), last.residual,
+                         last.solve_seconds});
+
+  if (initial_volume_ < 0.0) {
+    initial_volume_ = d.fluid_volume;
+    initial_particles_ = d.fluid_particles;
+  }
+  last_volume_ = d.fluid_volume;
+  last_particles_ = d.fluid_particles;
+  if (t >= window_start_) {
+    velocity_noise_.add(noise.surface_velocity_rms);
+    pressure_noise_.add(noise.surface_pressure_rms);
+    detached_.add(static_cast<double>(noise.detached));
+    level_rms_.add(noise.surface_level_rms);
+    kinetic_energy_.add(d.kinetic_energy);
+    max_speed_in_window_ = std::max(max_speed_in_window_, d.max_speed);
+    window_end_ = t;
+  }
+  return readings;
+}
+
+nlohmann::json RunRecorder::metrics() const {
+  nlohmann::json m;
+  m["noise_window_s"] = {window_start_, window_end_};
+  m["noise_samples"] = velocity_noise_.count;
+  m["surface_velocity_rms_mean"] = velocity_noise_.mean();
+  m["surface_pressure_rms_mean"] = pressure_noise_.mean();
+  m["detached_mean"] = detached_.mean();
+  m["surface_level_rms_mean"] = level_rms_.mean();
+  m["kinetic_energy_mean"] = kinetic_energy_.mean();
+  m["max_speed_in_window"] = max_speed_in_window_;
+  m["fluid_volume_change"] = initial_volume_ > 0.0 ? last_volume_ / initial_volume_ - 1.0 : 0.0;
+  m["fluid_particles_initial"] = initial_particles_;
+  m["fluid_particles_final"] = last_particles_;
+  return m;
+}
+
+}  // namespace overtop::app
