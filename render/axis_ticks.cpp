@@ -1,0 +1,92 @@
+#include "render/axis_ticks.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace overtop::render {
+
+namespace {
+
+const char* kSuperscriptDigits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+
+// Typographic minus instead of the hyphen printf gives.
+std::string with_minus_sign(const char* text) {
+  std::string s(text);
+  if (!s.empty() && s[0] == '-') s.replace(0, 1, "\u2212");
+  for (std::size_t at = s.find("e-"); at != std::string::npos; at = s.find("e-", at))
+    s.replace(at + 1, 1, "\u2212");
+  return s;
+}
+
+double nice_step(double span, int target) {
+  const double raw = span / std::max(target, 1);
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / decade;
+  const double nice = f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0;
+  return nice * decade;
+}
+
+}  // namespace
+
+std::string decade_label(int exponent) {
+  std::string s = "10";
+  if (exponent < 0) s += "⁻";
+  const std::string digits = std::to_string(std::abs(exponent));
+  for (char c : digits) s += kSuperscriptDigits[c - '0'];
+  return s;
+}
+
+std::string tick_label(double value, double step) {
+  char buf[64];
+  if (std::abs(value) < 1e-9 * step) value = 0.0;  // −0 and round-off at zero
+  const double magnitude = std::max(std::abs(value), step);
+  if (magnitude >= 1e5 || step < 1e-4) {
+    std::snprintf(buf, sizeof buf, "%.3g", value);
+  } else {
+    const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
+  }
+  return with_minus_sign(buf);
+}
+
+std::vector<Tick> linear_ticks(double lo, double hi, int target) {
+  std::vector<Tick> ticks;
+  if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+  const double step = nice_step(hi - lo, target);
+  const double eps = 1e-9 * step;
+  for (double k = std::ceil((lo - eps) / step); k * step <= hi + eps; k += 1.0) {
+    const double v = k * step;
+    ticks.push_back({v, tick_label(v, step)});
+  }
+  return ticks;
+}
+
+std::vector<Tick> log_ticks(double lo, double hi) {
+  std::vector<Tick> ticks;
+  if (!(lo > 0.0) || !(hi > lo) || !std::isfinite(hi)) return ticks;
+  const double eps = 1e-9;
+  const int e0 = static_cast<int>(std::floor(std::log10(lo) + eps));
+  const int e1 = static_cast<int>(std::ceil(std::log10(hi) - eps));
+  const bool label_minor = std::log10(hi / lo) < 2.0;
+  for (int e = e0; e <= e1; ++e) {
+    const double decade = std::pow(10.0, e);
+    for (int m = 1; m <= 9; ++m) {
+      const double v = m * decade;
+      if (v < lo * (1 - eps) || v > hi * (1 + eps)) continue;
+      // Spanning two decades or more: 10ⁿ at decades only. Less: 1, 2, 5 × 10ⁿ written out
+      // plainly ("0.02"), since "10⁻² 0.02 0.05 10⁻¹" would mix notations.
+      std::string label;
+      if (!label_minor && m == 1) {
+        label = decade_label(e);
+      } else if (label_minor && (m == 1 || m == 2 || m == 5)) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%g", v);
+        label = with_minus_sign(buf);
+      }
+      ticks.push_back({v, label});
+    }
+  }
+  return ticks;
+}
+
+}  // namespace overtop::render

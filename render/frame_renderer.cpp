@@ -1,0 +1,200 @@
+#include "render/gl_api.h"
+
+#include "render/frame_renderer.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "render/colormap.h"
+#include "render/frame_texture.h"
+#include "render/gl_context.h"
+#include "render/imgui_layer.h"
+#include "render/overlay.h"
+#include "render/particle_layer.h"
+#include "render/raster.h"
+#include "render/view_transform.h"
+#include "render/wall_layer.h"
+
+namespace overtop::render {
+
+namespace {
+
+constexpr Rgba8 kBackground{255, 255, 255, 255};
+// The domain rectangle in a light grey, so that its extent shows and the white-ish middle of
+// the diverging map stays distinguishable from empty space.
+constexpr Rgba8 kDomainBackground{236, 236, 236, 255};
+
+void check_snapshot(const solver::Snapshot& s) {
+  const std::size_t n = s.size();
+  if (s.y.size() != n || s.kind.size() != n)
+    throw std::runtime_error("snapshot arrays disagree: " + std::to_string(n) + " x, " +
+                             std::to_string(s.y.size()) + " y, " + std::to_string(s.kind.size()) + " kinds");
+  if (!(s.dr0 > 0.0f)) throw std::runtime_error("snapshot dr0 must be > 0, found " + std::to_string(s.dr0));
+}
+
+void check_size(int width, int height) {
+  if (width <= 0 || height <= 0)
+    throw std::runtime_error("frame size must be positive, found " + std::to_string(width) + "x" +
+                             std::to_string(height));
+}
+
+std::string sv_text(bool on) { return on ? "surface viscosity on" : "surface viscosity off"; }
+
+std::vector<std::string> probe_items(const solver::Snapshot& s) {
+  std::vector<std::string> items;
+  for (const auto& p : s.probes) items.push_back(probe_text(p));
+  return items;
+}
+
+// Margin around the body when the overlay is off.
+float bare_margin(int height) { return std::round(overlay_font_px(height) * 0.5f); }
+
+}  // namespace
+
+struct FrameRenderer::Impl {
+  GlContext gl;
+  FrameTexture texture;
+  ImguiLayer imgui;
+  Frame canvas;
+  ParticleLayer particles;
+  WallLayer walls;
+
+  Impl(int width, int height) : gl(width, height), texture(), imgui() {}
+
+  void draw_snapshot(const solver::Snapshot& s, const RenderSpec& spec, const Viewport& area) {
+    const ViewTransform view(s.domain_min, s.domain_max, area);
+    fill_rect(canvas, view.domain_rect(), kDomainBackground);
+    walls.draw_particles(s, view, canvas);
+    particles.draw(s, spec.field, colormap_lut(spec.colormap), spec.range, view, canvas);
+    walls.draw_outlines(s, view, canvas);
+  }
+};
+
+FrameRenderer::FrameRenderer(int width, int height) {
+  check_size(width, height);
+  impl_ = std::make_unique<Impl>(width, height);
+}
+
+FrameRenderer::~FrameRenderer() = default;
+
+void FrameRenderer::draw(const solver::Snapshot& snapshot, const RenderSpec& spec,
+                         const OverlayInfo& info, Frame& out) {
+  draw_side_by_side({&snapshot}, spec, {info}, out);
+}
+
+void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>& snapshots,
+                                      const RenderSpec& spec, const std::vector<OverlayInfo>& infos,
+                                      Frame& out) {
+  check_size(spec.width, spec.height);
+  if (snapshots.empty() || snapshots.size() != infos.size())
+    throw std::runtime_error("draw_side_by_side: " + std::to_string(snapshots.size()) + " snapshots and " +
+                             std::to_string(infos.size()) + " labels; need as many of each, at least one");
+  for (const auto* s : snapshots) {
+    if (!s) throw std::runtime_error("draw_side_by_side: null snapshot");
+    check_snapshot(*s);
+  }
+  const int w = spec.width, h = spec.height;
+  const bool single = snapshots.size() == 1;
+  Impl& m = *impl_;
+  m.gl.make_current(w, h);
+  m.canvas.resize(w, h);
+  fill_rect(m.canvas, {0, 0, static_cast<float>(w), static_cast<float>(h)}, kBackground);
+
+  ImDrawList* list = nullptr;
+  std::unique_ptr<Overlay> overlay;
+  Viewport body;
+  if (spec.overlay) {
+    list = m.imgui.begin_frame(w, h, Overlay::font_sizes(h));
+    OverlayText text;
+    const OverlayInfo& first = infos.front();
+    text.title = {first.case_name, first.scheme};
+    if (single) text.title.push_back(first.label.empty() ? sv_text(first.surface_viscosity) : first.label);
+    text.time = time_text(snapshots.front()->time);
+    if (single) text.probes = probe_items(*snapshots.front());
+    text.colour_bar_title = field_label(spec.field);
+    overlay = std::make_unique<Overlay>(m.imgui, w, h, text);
+    body = overlay->body();
+  } else {
+    const float margin = bare_margin(h);
+    body = {margin, margin, w - 2 * margin, h - 2 * margin};
+  }
+
+  // Viewports: one cell per snapshot, in a row or a column, whichever draws the domains
+  // larger. In compare frames each cell starts with its label lines.
+  const std::size_t n = snapshots.size();
+  std::vector<std::vector<std::string>> labels(n);
+  if (!single && overlay)
+    for (std::size_t k = 0; k < n; ++k) {
+      std::vector<std::string> items{infos[k].label.empty() ? sv_text(infos[k].surface_viscosity)
+                                                            : infos[k].label};
+      for (auto& p : probe_items(*snapshots[k])) items.push_back(p);
+      labels[k] = items;
+    }
+  auto cells = [&](bool in_row) {
+    std::vector<Viewport> out_cells;
+    const float gap = n > 1 ? bare_margin(h) : 0.0f;
+    for (std::size_t k = 0; k < n; ++k) {
+      Viewport c = body;
+      if (in_row) {
+        c.width = (body.width - gap * (n - 1)) / n;
+        c.x = body.x + k * (c.width + gap);
+      } else {
+        c.height = (body.height - gap * (n - 1)) / n;
+        c.y = body.y + k * (c.height + gap);
+      }
+      out_cells.push_back(c);
+    }
+    return out_cells;
+  };
+  auto label_lines = [&](std::size_t k, const Viewport& c) {
+    return overlay && !labels[k].empty() ? overlay->wrap(labels[k], c.width, "    ") : std::vector<std::string>{};
+  };
+  auto domain_area = [&](std::size_t k, const Viewport& c) {
+    const float label_h = overlay ? overlay->line_px() * label_lines(k, c).size() : 0.0f;
+    return Viewport{c.x, c.y + label_h, c.width, c.height - label_h};
+  };
+  auto min_scale = [&](const std::vector<Viewport>& cs) {
+    float s = 1e30f;
+    for (std::size_t k = 0; k < n; ++k)
+      s = std::min(s, ViewTransform(snapshots[k]->domain_min, snapshots[k]->domain_max, domain_area(k, cs[k])).scale());
+    return s;
+  };
+  const std::vector<Viewport> row = cells(true), column = cells(false);
+  const std::vector<Viewport>& chosen = n == 1 || min_scale(row) >= min_scale(column) ? row : column;
+
+  for (std::size_t k = 0; k < n; ++k) m.draw_snapshot(*snapshots[k], spec, domain_area(k, chosen[k]));
+  m.texture.draw(m.canvas);
+
+  if (overlay) {
+    overlay->draw_header(list);
+    for (std::size_t k = 0; k < n; ++k) {
+      // Labels sit right above the drawn domain, not at the top of the cell.
+      const Viewport area = domain_area(k, chosen[k]);
+      const ViewTransform view(snapshots[k]->domain_min, snapshots[k]->domain_max, area);
+      const auto lines = label_lines(k, chosen[k]);
+      const float lines_h = overlay->line_px() * lines.size();
+      overlay->draw_lines(list, {view.domain_rect().x, view.domain_rect().y - lines_h, area.width, lines_h}, lines);
+    }
+    overlay->draw_colour_bar(list, spec.range, colormap_lut(spec.colormap));
+    m.imgui.end_frame();
+  }
+  m.gl.read(out);
+}
+
+void FrameRenderer::draw_chart(const ChartSpec& spec, int width, int height, Frame& out) {
+  check_size(width, height);
+  Impl& m = *impl_;
+  m.gl.make_current(width, height);
+  glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  ImDrawList* list = m.imgui.begin_frame(width, height, chart_font_sizes(width, height));
+  render::draw_chart(m.imgui, list, spec, width, height);
+  m.imgui.end_frame();
+  m.gl.read(out);
+}
+
+}  // namespace overtop::render

@@ -1,0 +1,43 @@
+#pragma once
+// Draws snapshots (one, or several side by side for `compare`) and charts into Frames.
+//
+// Threading: the renderer owns the OSMesa context and the ImGui context, so it is constructed,
+// used and destroyed on one thread, the render thread (DESIGN §5). Per frame: walls and fluid
+// particles are splatted on the CPU into a canvas (particle_layer.h says why), the canvas is
+// drawn as one texture, ImGui draws the overlay over it, and the buffer is read back.
+#include <memory>
+#include <vector>
+
+#include "render/chart.h"
+#include "render/frame.h"
+#include "render/render_spec.h"
+#include "solver/snapshot.h"
+
+namespace overtop::render {
+
+class FrameRenderer {
+ public:
+  /// Creates the GL context (buffer width×height, grown as later frames need) and ImGui.
+  /// Throws std::runtime_error with a clear message on failure.
+  FrameRenderer(int width, int height);
+  ~FrameRenderer();
+  FrameRenderer(const FrameRenderer&) = delete;
+  FrameRenderer& operator=(const FrameRenderer&) = delete;
+
+  /// One snapshot at spec.width×spec.height, coloured by spec.field through spec.colormap and
+  /// the fixed spec.range; overlay when spec.overlay.
+  void draw(const solver::Snapshot& snapshot, const RenderSpec& spec, const OverlayInfo& info, Frame& out);
+  /// Several snapshots in one frame with one shared spec and range; each viewport carries its
+  /// info's label (or "surface viscosity on/off"). Viewports go side by side, or stacked when
+  /// that gives the domains a larger scale (long flumes).
+  void draw_side_by_side(const std::vector<const solver::Snapshot*>& snapshots, const RenderSpec& spec,
+                         const std::vector<OverlayInfo>& infos, Frame& out);
+  /// A chart of width×height through the same context.
+  void draw_chart(const ChartSpec& spec, int width, int height, Frame& out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace overtop::render

@@ -1,0 +1,32 @@
+#include "render/particle_layer.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "render/raster.h"
+
+namespace overtop::render {
+
+float particle_radius_px(float dr0, const ViewTransform& view) {
+  return std::max(0.5f * dr0 * view.scale(), 0.5f);
+}
+
+void ParticleLayer::draw(const solver::Snapshot& snapshot, solver::Field field,
+                         const ColormapLut& lut, const ValueRange& range, const ViewTransform& view,
+                         Frame& canvas) const {
+  const std::vector<float>& values = snapshot.field(field);
+  const std::size_t n = snapshot.size();
+  if (values.size() != n)
+    throw std::runtime_error(std::string("snapshot has no '") + solver::field_name(field) +
+                             "' values for its " + std::to_string(n) + " particles");
+  const float radius = particle_radius_px(snapshot.dr0, view);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (snapshot.kind[i] != solver::ParticleKind::Fluid) continue;
+    const Rgba8 colour = lut.at(range_position(values[i], range));
+    splat_disc(canvas, view.area(), view.to_pixel_x(snapshot.x[i]), view.to_pixel_y(snapshot.y[i]),
+               radius, colour);
+  }
+}
+
+}  // namespace overtop::render

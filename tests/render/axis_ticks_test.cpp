@@ -1,0 +1,35 @@
+#include "render/axis_ticks.h"
+
+#include <gtest/gtest.h>
+
+namespace overtop::render {
+namespace {
+
+TEST(AxisTicks, LinearTicksAreNiceAndInside) {
+  const auto ticks = linear_ticks(0.0, 3924.0, 5);
+  ASSERT_FALSE(ticks.empty());
+  EXPECT_DOUBLE_EQ(ticks.front().value, 0.0);
+  EXPECT_DOUBLE_EQ(ticks[1].value, 1000.0);
+  EXPECT_EQ(ticks[1].label, "1000");
+  EXPECT_LE(ticks.back().value, 3924.0);
+}
+
+TEST(AxisTicks, SignedAndSmallLabels) {
+  const auto ticks = linear_ticks(-0.01, 0.01, 4);
+  ASSERT_EQ(ticks.size(), 5u);
+  EXPECT_EQ(ticks.front().label, "\u22120.010");
+  EXPECT_EQ(ticks[2].label, "0.000");
+  EXPECT_EQ(tick_label(0.25, 0.05), "0.25");
+}
+
+TEST(AxisTicks, LogTicksAtDecades) {
+  const auto ticks = log_ticks(1e-6, 1e-2);
+  int labelled = 0;
+  for (const auto& t : ticks) labelled += !t.label.empty();
+  EXPECT_EQ(labelled, 5);
+  EXPECT_EQ(ticks.front().label, "10⁻⁶");
+  EXPECT_EQ(decade_label(3), "10³");
+}
+
+}  // namespace
+}  // namespace overtop::render
