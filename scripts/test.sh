@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs, builds (warnings as errors) and runs the test labels CI runs: unit, render, e2e,
+# physics; then the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/install-deps.sh
+scripts/build.sh -DOVERTOP_WERROR=ON
+(cd build && ctest -L 'unit|render|e2e|physics' --output-on-failure --timeout 900)
+
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOVERTOP_SANITIZE=ON \
+      -DOVERTOP_BUILD_BENCH=OFF
+cmake --build build-asan -j"$(nproc)" --target overtop_unit_tests overtop_app_tests
+(cd build-asan && ASAN_OPTIONS=detect_leaks=0 ctest -L unit --output-on-failure --timeout 600)
