@@ -64,7 +64,8 @@ std::vector<Tick> linear_ticks(double lo, double hi, int target) {
 std::vector<Tick> log_ticks(double lo, double hi) {
   std::vector<Tick> ticks;
   if (!(lo > 0.0) || !(hi > lo) || !std::isfinite(hi)) return ticks;
-  const double eps = 1e-9;
+  // Relative slack of float precision: ranges often arrive as float (ValueRange).
+  const double eps = 1e-6;
   const int e0 = static_cast<int>(std::floor(std::log10(lo) + eps));
   const int e1 = static_cast<int>(std::ceil(std::log10(hi) - eps));
   const bool label_minor = std::log10(hi / lo) < 2.0;

@@ -19,7 +19,7 @@ constexpr ImU32 kFrameLineColour = IM_COL32(60, 60, 60, 255);
 
 ImU32 to_imgui(Rgba8 c) { return IM_COL32(c.r, c.g, c.b, c.a); }
 
-// Units as typeset: "m^2/s" → "m²/s".
+// Units as typeset: "m^2/s" → "m²/s", "m^2/s^2" → "m²/s²".
 std::string typeset_unit(std::string unit) {
   for (std::size_t at = unit.find("^2"); at != std::string::npos; at = unit.find("^2", at))
     unit.replace(at, 2, "²");
@@ -34,10 +34,10 @@ std::string field_label(solver::Field field) {
     case solver::Field::Pressure: name = "pressure"; break;
     case solver::Field::Speed: name = "speed |u|"; break;
     case solver::Field::DensityError: name = "density error (ρ−ρ₀)/ρ₀"; break;
-    case solver::Field::EffectiveViscosity: name = "effective viscosity ν_E"; break;
-    case solver::Field::TurbulentViscosity: name = "turbulent viscosity ν_T"; break;
-    case solver::Field::SurfaceViscosity: name = "surface viscosity ν_S"; break;
-    case solver::Field::Ksps: name = "SPS turbulent energy k"; break;
+    case solver::Field::EffectiveViscosity: name = "effective viscosity"; break;
+    case solver::Field::TurbulentViscosity: name = "turbulent viscosity"; break;
+    case solver::Field::SurfaceViscosity: name = "surface viscosity"; break;
+    case solver::Field::Ksps: name = "SPS turbulent kinetic energy"; break;
     case solver::Field::SurfaceFlag: name = "surface weight w"; break;
     case solver::Field::Vorticity: name = "vorticity ω"; break;
     case solver::Field::KernelSum: name = "kernel sum λ"; break;

@@ -9,7 +9,9 @@
 namespace overtop::render {
 
 float particle_radius_px(float dr0, const ViewTransform& view) {
-  return std::max(0.5f * dr0 * view.scale(), 0.5f);
+  // Below about a pixel per particle, discs of exactly dr0 leave sub-pixel gaps that beat
+  // against the pixel grid (moiré). 0.8 px covers every pixel of a lattice up to 1.1 px apart.
+  return std::max(0.5f * dr0 * view.scale(), 0.8f);
 }
 
 void ParticleLayer::draw(const solver::Snapshot& snapshot, solver::Field field,

@@ -22,8 +22,8 @@ class ParticleLayer {
             const ValueRange& range, const ViewTransform& view, Frame& canvas) const;
 };
 
-/// Disc radius in pixels for particle spacing dr0: touching discs, never under half a pixel
-/// (so that 200 000 particles in a small frame still show).
+/// Disc radius in pixels for particle spacing dr0: touching discs, never under 0.8 px
+/// (so that 200 000 particles in a small frame fill their area without moiré).
 float particle_radius_px(float dr0, const ViewTransform& view);
 
 }  // namespace overtop::render
