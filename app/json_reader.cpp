@@ -238,7 +238,8 @@ bool JsonObject::has(std::string_view key) { return find(key) != nullptr; }
 
 bool JsonObject::require(std::string_view key, std::string_view expected) {
   if (has(key)) return true;
-  add_problem(key, std::string(expected), "nothing");
+  // Inside an object that is itself missing or wrong, that one problem says it all.
+  if (reader_->objects_[record_].node) add_problem(key, std::string(expected), "nothing");
   return false;
 }
 

@@ -97,7 +97,8 @@ class JsonObject {
   std::string pointer(std::string_view key) const { return child_pointer(pointer(), key); }
   /// Whether `key` is present; marks it known.
   bool has(std::string_view key);
-  /// Like has(), but a problem "expected <expected>, found nothing" when absent.
+  /// Like has(), but a problem "expected <expected>, found nothing" when absent (unless this
+  /// object is itself absent or not an object).
   bool require(std::string_view key, std::string_view expected);
   /// Marks `key` known; a problem if present. For keys that only some variants accept.
   void forbid(std::string_view key, std::string_view reason);

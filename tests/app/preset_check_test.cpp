@@ -1,0 +1,133 @@
+// Geometry and physics checks (solver::check) as the user sees them through the preset loader,
+// plus check() on a hand-made CaseSpec, which needs no JSON.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "app/preset_loader.h"
+#include "solver/spec_check.h"
+
+namespace overtop::app {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const fs::path kData = fs::path(OVERTOP_SOURCE_DIR) / "tests/app/data";
+
+LoadResult load_patched(const json& patch) {
+  std::ifstream in(kData / "minimal.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  json doc = json::parse(text.str());
+  doc.merge_patch(patch);
+  return load_preset_text(doc.dump(2), "cases/x.json", {});
+}
+
+std::string problems(const json& patch) { return format_problems(load_patched(patch).problems); }
+
+TEST(PresetCheck, FluidOutsideDomain) {
+  EXPECT_EQ(problems({{"fluid", {{{"box", {{"min", {0, 0}}, {"max", {0.2, 0.5}}}}}}}}),
+            "cases/x.json: /fluid/0/box: expected a box inside the domain [-0.05, -0.05] to [0.65, 0.45] (m), "
+            "found [0, 0] to [0.2, 0.5]\n");
+  EXPECT_EQ(problems({{"fluid", {{{"polygon", {{0.1, 0}, {0.3, 0}, {0.3, 0.5}}}}}}}),
+            "cases/x.json: /fluid/0/polygon/2: expected a point inside the domain [-0.05, -0.05] to "
+            "[0.65, 0.45] (m), found [0.3, 0.5]\n");
+}
+
+TEST(PresetCheck, FluidOverlappingWall) {
+  EXPECT_EQ(problems({{"fluid", {{{"box", {{"min", {-0.002, 0}}, {"max", {0.2, 0.3}}}}}}}}),
+            "cases/x.json: /fluid/0/box: expected fluid clear of the walls (no lattice point closer than "
+            "dr0/2 = 0.005 m to a wall), found a wall within 0.003 m of the fluid point [0.003, 0.005] "
+            "(wall 0, segment 0)\n");
+}
+
+TEST(PresetCheck, FluidOnTheWallParticleSide) {
+  // The tank drawn the other way round puts its wall layers inside the water.
+  EXPECT_EQ(problems({{"walls", {{{"points", {{0.6, 0.4}, {0.6, 0}, {0, 0}, {0, 0.4}}}}}}}),
+            "cases/x.json: /fluid/0/box: expected fluid clear of the walls (no lattice point closer than "
+            "dr0/2 = 0.005 m to a wall), found the fluid point [0.005, 0.005] among the wall's particles, "
+            "0.005 m on its right-hand side (a wall lays its layers on the right, walking from its first "
+            "point to its last: reverse its points?) (wall 0, segment 1)\n");
+}
+
+TEST(PresetCheck, FluidTouchingWallsIsFine) {
+  // The minimal preset's column stands in the tank's corner, touching two walls.
+  EXPECT_TRUE(load_patched(json::object()).ok());
+  // A polygon along the bed, ending on the right wall.
+  EXPECT_TRUE(load_patched({{"fluid", {{{"polygon", {{0, 0}, {0.6, 0}, {0.6, 0.1}, {0, 0.2}}}}}}}).ok());
+}
+
+TEST(PresetCheck, ProbeOutsideDomain) {
+  EXPECT_EQ(problems({{"probes", {{{"name", "p"}, {"type", "pressure"}, {"position", {1, 0.1}}}}}}),
+            "cases/x.json: /probes/0/position: expected a point inside the domain [-0.05, -0.05] to "
+            "[0.65, 0.45] (m), found [1, 0.1]\n");
+  EXPECT_EQ(problems({{"probes", {{{"name", "g"}, {"type", "wave_gauge"}, {"x", -1}}}}}),
+            "cases/x.json: /probes/0/x: expected an x inside the domain [-0.05, 0.65] (m), found -1\n");
+}
+
+TEST(PresetCheck, ProbeNamesAreUnique) {
+  json probe = {{"name", "p"}, {"type", "pressure"}, {"position", {0.1, 0.1}}};
+  EXPECT_EQ(problems({{"probes", {probe, probe}}}),
+            "cases/x.json: /probes/1/name: expected a name no earlier probe uses, found \"p\" (also probe 0)\n");
+}
+
+TEST(PresetCheck, SoundSpeedBelowTenTimesFlowSpeed) {
+  // H = 0.3 m: sqrt(2 g H) = 2.43 m/s.
+  EXPECT_EQ(problems({{"solver", {{"c0", 5}}}}),
+            "cases/x.json: /solver/c0: expected 0 (automatic) or at least 10 sqrt(2 g H) = 24.3 m/s "
+            "(H = 0.3 m), found 5\n");
+  EXPECT_TRUE(load_patched({{"solver", {{"c0", 25}}}}).ok());
+  EXPECT_TRUE(load_patched({{"solver", {{"c0", 0}}}}).ok());
+}
+
+TEST(PresetCheck, OutOfRangeSolverValues) {
+  EXPECT_EQ(problems({{"solver", {{"h_over_dr0", 4}, {"cfl", 0}, {"density_diffusion", {{"delta", 2}}}}}}),
+            "cases/x.json: /solver/h_over_dr0: expected a number in [1, 3], found 4\n"
+            "cases/x.json: /solver/cfl: expected a number in (0, 1], found 0\n"
+            "cases/x.json: /solver/density_diffusion/delta: expected a number in [0, 1], found 2\n");
+}
+
+TEST(PresetCheck, SurfaceViscosityNeedsExactlyOneValue) {
+  EXPECT_EQ(problems({{"surface_viscosity", {{"enabled", true}}}}),
+            "cases/x.json: /surface_viscosity: expected \"nu\" (m^2/s) or \"coefficient\" when enabled, found neither\n");
+  EXPECT_EQ(problems({{"surface_viscosity", {{"enabled", true}, {"nu", 1e-3}, {"coefficient", 0.1},
+                                             {"reference_depth", 0.3}}}}),
+            "cases/x.json: /surface_viscosity: expected \"nu\" or \"coefficient\", not both, found both\n");
+  EXPECT_EQ(problems({{"surface_viscosity", {{"enabled", true}, {"coefficient", 0.1}}}}),
+            "cases/x.json: /surface_viscosity/reference_depth: expected a number > 0 (m) when \"coefficient\" "
+            "is given, found 0\n");
+  EXPECT_TRUE(load_patched({{"surface_viscosity", {{"enabled", true}, {"nu", 1e-3}}}}).ok());
+}
+
+TEST(PresetCheck, ShapesNeedEnoughPoints) {
+  EXPECT_EQ(problems({{"walls", {{{"points", {{0, 0}}}}}}}),
+            "cases/x.json: /walls/0/points: expected at least 2 points [[x, y], ...], found 1 point\n");
+  EXPECT_EQ(problems({{"fluid", {{{"polygon", {{0.1, 0.1}, {0.2, 0.1}}}}}}}),
+            "cases/x.json: /fluid/0/polygon: expected at least 3 points [[x, y], ...], found 2 points\n");
+  EXPECT_EQ(problems({{"fluid", {{{"box", {{"min", {0.2, 0}}, {"max", {0.1, 0.3}}}}}}}}),
+            "cases/x.json: /fluid/0/box: expected min < max in x and y (m), found min [0.2, 0], max [0.1, 0.3]\n");
+  EXPECT_EQ(problems({{"fluid", {json::object()}}}),
+            "cases/x.json: /fluid/0: expected either \"box\" or \"polygon\", found neither\n");
+}
+
+TEST(SpecCheck, HandMadeSpecNeedsNoJson) {
+  solver::CaseSpec spec;
+  spec.domain = {solver::Vec2(0, 0), solver::Vec2(1, 1)};
+  spec.fluid.push_back({solver::Box{solver::Vec2(0, 0), solver::Vec2(0.5, 0.5)}, {}});
+  EXPECT_TRUE(solver::check(spec).empty());
+  EXPECT_NEAR(solver::estimated_particle_count(spec), 0.25 / (0.01 * 0.01), 1e-6);
+
+  spec.duration = -1;
+  std::vector<solver::SpecProblem> found = solver::check(spec);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].path, "/duration");
+  EXPECT_EQ(found[0].expected, "a number > 0 (s)");
+  EXPECT_EQ(found[0].found, "-1");
+}
+
+}  // namespace
+}  // namespace overtop::app
