@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -50,6 +51,31 @@ std::vector<std::string> probe_items(const solver::Snapshot& s) {
   return items;
 }
 
+// What the view fits: the domain, grown to hold every wall particle (the solver puts wall
+// layers outside the fluid domain, and a bed hidden under the colour bar looks like no bed).
+// Fixed walls only, so that a moving paddle cannot make the view jitter between frames.
+struct Bounds {
+  std::array<float, 2> min, max;
+};
+
+Bounds view_bounds(const solver::Snapshot& s) {
+  Bounds b{s.domain_min, s.domain_max};
+  const float r = 0.5f * s.dr0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.kind[i] != solver::ParticleKind::Wall) continue;
+    b.min[0] = std::min(b.min[0], s.x[i] - r);
+    b.min[1] = std::min(b.min[1], s.y[i] - r);
+    b.max[0] = std::max(b.max[0], s.x[i] + r);
+    b.max[1] = std::max(b.max[1], s.y[i] + r);
+  }
+  return b;
+}
+
+ViewTransform fit_view(const solver::Snapshot& s, const Viewport& area) {
+  const Bounds b = view_bounds(s);
+  return ViewTransform(b.min, b.max, area);
+}
+
 // Margin around the body when the overlay is off.
 float bare_margin(int height) { return std::round(overlay_font_px(height) * 0.5f); }
 
@@ -66,7 +92,7 @@ struct FrameRenderer::Impl {
   Impl(int width, int height) : gl(width, height), texture(), imgui() {}
 
   void draw_snapshot(const solver::Snapshot& s, const RenderSpec& spec, const Viewport& area) {
-    const ViewTransform view(s.domain_min, s.domain_max, area);
+    const ViewTransform view = fit_view(s, area);
     fill_rect(canvas, view.domain_rect(), kDomainBackground);
     walls.draw_particles(s, view, canvas);
     particles.draw(s, spec.field, colormap_lut(spec.colormap), spec.range, view, canvas);
@@ -160,7 +186,7 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
   auto min_scale = [&](const std::vector<Viewport>& cs) {
     float s = 1e30f;
     for (std::size_t k = 0; k < n; ++k)
-      s = std::min(s, ViewTransform(snapshots[k]->domain_min, snapshots[k]->domain_max, domain_area(k, cs[k])).scale());
+      s = std::min(s, fit_view(*snapshots[k], domain_area(k, cs[k])).scale());
     return s;
   };
   const std::vector<Viewport> row = cells(true), column = cells(false);
@@ -174,7 +200,7 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
     for (std::size_t k = 0; k < n; ++k) {
       // Labels sit right above the drawn domain, not at the top of the cell.
       const Viewport area = domain_area(k, chosen[k]);
-      const ViewTransform view(snapshots[k]->domain_min, snapshots[k]->domain_max, area);
+      const ViewTransform view = fit_view(*snapshots[k], area);
       const auto lines = label_lines(k, chosen[k]);
       const float lines_h = overlay->line_px() * lines.size();
       overlay->draw_lines(list, {view.domain_rect().x, view.domain_rect().y - lines_h, area.width, lines_h}, lines);
