@@ -65,6 +65,18 @@ std::vector<Vec2> remove_duplicates(const std::vector<Vec2>& pts, Real min_gap) 
 
 }  // namespace
 
+namespace {
+
+// A left turn at corner c (walking first → last) opens a wedge on the wall side.
+bool opens_wedge(const std::vector<Vec2>& points, std::size_t c) {
+  if (c == 0 || c + 1 >= points.size()) return false;
+  const Vec2 n1 = right_normal(points[c - 1], points[c]);
+  const Vec2 n2 = right_normal(points[c], points[c + 1]);
+  return n1[0] * n2[1] - n1[1] * n2[0] > 1e-12;
+}
+
+}  // namespace
+
 std::vector<Vec2> layer_wall(const std::vector<Vec2>& points, int layers, Real dr0) {
   std::vector<Vec2> pts;
   for (std::size_t s = 0; s + 1 < points.size(); ++s) {
@@ -73,29 +85,18 @@ std::vector<Vec2> layer_wall(const std::vector<Vec2>& points, int layers, Real d
     if (len <= 0.0) continue;
     const Vec2 t = (b - a) / len;
     const Vec2 n = right_normal(a, b);
-    // Spacing as close to dr0 as fits the segment, first point dr0/2 from its start.
+    // Spacing as close to dr0 as fits the segment, first point half a step from its start.
     const int count = std::max(1, static_cast<int>(std::lround(len / dr0)));
     const Real step = len / count;
+    // Where a corner opens a wedge on the wall side, the rows run on past the corner by the
+    // wall's thickness; the neighbour segment's rows do the same, and the overlap is removed
+    // below. A square corner so becomes a full block of wall particles, with no hole that
+    // fluid could fall into.
+    const int before = opens_wedge(points, s) ? layers : 0;
+    const int after = opens_wedge(points, s + 1) ? layers : 0;
     for (int k = 0; k < layers; ++k)
-      for (int i = 0; i < count; ++i)
+      for (int i = -before; i < count + after; ++i)
         pts.push_back(a + (i + 0.5) * step * t + (k + 0.5) * dr0 * n);
-  }
-  // A left turn opens a wedge on the wall side between the two segments' rows: fill it with
-  // arcs of the same radii.
-  for (std::size_t c = 1; c + 1 < points.size(); ++c) {
-    const Vec2 n1 = right_normal(points[c - 1], points[c]);
-    const Vec2 n2 = right_normal(points[c], points[c + 1]);
-    const Real turn = std::atan2(n1[0] * n2[1] - n1[1] * n2[0], n1.dot(n2));
-    if (turn <= 0.0) continue;  // a right turn overlaps on the wall side instead of opening a gap
-    const Real a1 = std::atan2(n1[1], n1[0]);
-    for (int k = 0; k < layers; ++k) {
-      const Real r = (k + 0.5) * dr0;
-      const int m = std::max(1, static_cast<int>(std::lround(std::abs(turn) * r / dr0)));
-      for (int i = 0; i <= m; ++i) {
-        const Real ang = a1 + turn * i / m;
-        pts.push_back(points[c] + r * Vec2(std::cos(ang), std::sin(ang)));
-      }
-    }
   }
   return remove_duplicates(pts, 0.5 * dr0);
 }

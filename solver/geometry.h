@@ -17,8 +17,8 @@ Real distance_to_polyline(const Vec2& p, const std::vector<Vec2>& points);
 bool inside_polygon(const Vec2& p, const std::vector<Vec2>& polygon);
 
 // Wall particles for one polyline: `layers` rows at (k + ½)·dr0 on the right-hand side of each
-// segment (walking first → last point), arcs filling convex corners, duplicates (closer than
-// dr0/2) removed. Sloping walls get rows parallel to the slope.
+// segment (walking first → last point), run on past corners that open a wedge, duplicates
+// (closer than dr0/2) removed. Sloping walls get rows parallel to the slope.
 std::vector<Vec2> layer_wall(const std::vector<Vec2>& points, int layers, Real dr0);
 
 // Lattice points (i + ½)·dr0 inside a fluid block for which `keep` is true.

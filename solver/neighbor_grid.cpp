@@ -26,4 +26,31 @@ std::vector<Index> NeighborGrid::build(const std::vector<Vec2>& positions, const
   return order;
 }
 
+void NeighborGrid::build_lists(const std::vector<Vec2>& x, Real radius) {
+  const Index n = static_cast<Index>(x.size());
+  const Real r2 = radius * radius;
+  list_start_.assign(x.size() + 1, 0);
+  // Count, prefix-sum, fill: each particle writes only its own range, so the lists are the
+  // same whatever the thread count.
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    std::size_t count = 0;
+    const Vec2 xi = x[static_cast<std::size_t>(i)];
+    for_each_candidate(xi, [&](Index j) {
+      if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) ++count;
+    });
+    list_start_[static_cast<std::size_t>(i) + 1] = count;
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) list_start_[i + 1] += list_start_[i];
+  list_.resize(list_start_.back());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    std::size_t k = list_start_[static_cast<std::size_t>(i)];
+    const Vec2 xi = x[static_cast<std::size_t>(i)];
+    for_each_candidate(xi, [&](Index j) {
+      if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) list_[k++] = j;
+    });
+  }
+}
+
 }  // namespace overtop::solver

@@ -38,6 +38,16 @@ class NeighborGrid {
 
   Real cell_size() const { return cell_; }
 
+  // Verlet-style lists: for each (sorted) particle, the particles within `radius`, in the
+  // candidate order above. Built once per step with a radius a little larger than the support,
+  // so the lists stay complete while particles move during the step.
+  void build_lists(const std::vector<Vec2>& sorted_positions, Real radius);
+  template <class F>
+  void for_each_listed(Index i, F&& f) const {
+    const auto ui = static_cast<std::size_t>(i);
+    for (std::size_t k = list_start_[ui]; k < list_start_[ui + 1]; ++k) f(list_[k]);
+  }
+
  private:
   int cell_x(Real x) const { return std::clamp(static_cast<int>(std::floor((x - lo_[0]) / cell_)), 0, nx_ - 1); }
   int cell_y(Real y) const { return std::clamp(static_cast<int>(std::floor((y - lo_[1]) / cell_)), 0, ny_ - 1); }
@@ -48,6 +58,8 @@ class NeighborGrid {
   int nx_ = 1, ny_ = 1;
   std::vector<Index> cell_start_;  // size nx*ny + 1
   std::vector<int> cell_index_;
+  std::vector<std::size_t> list_start_;  // size n + 1
+  std::vector<Index> list_;
 };
 
 }  // namespace overtop::solver

@@ -13,6 +13,7 @@ struct GridBounds {
 // Bounds covering the domain and every wall particle, plus one cell.
 GridBounds grid_bounds(const Particles& p, const Vec2& domain_min, const Vec2& domain_max, Real support);
 
+// Also builds the grid's neighbour lists with radius bounds.cell.
 // Returns the permutation applied (new[i] = old[order[i]]), for warm starts that must follow.
 std::vector<Index> sort_particles(Particles& p, NeighborGrid& grid, const GridBounds& bounds);
 

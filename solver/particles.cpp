@@ -1,5 +1,7 @@
 #include "particles.h"
 
+#include <type_traits>
+
 namespace overtop::solver {
 
 namespace {
@@ -41,8 +43,11 @@ void Particles::add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind
 
 void Particles::permute(const std::vector<Index>& order) {
   for_each_field(*this, [&order](auto& v) {
-    auto old = v;  // small copy per field; the sort runs once per step
-    for (std::size_t i = 0; i < order.size(); ++i) v[i] = old[static_cast<std::size_t>(order[i])];
+    // One scratch buffer per element type, swapped with the field: no allocation per step.
+    static thread_local std::decay_t<decltype(v)> scratch;
+    scratch.resize(v.size());
+    for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = v[static_cast<std::size_t>(order[i])];
+    v.swap(scratch);
   });
 }
 

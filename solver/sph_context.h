@@ -24,13 +24,13 @@ inline SphContext make_context(const CaseSpec& spec) {
                     spec.gravity, spec.dr0, 0.01 * h * h, kernel.support() * kernel.support()};
 }
 
-// Calls f(j, r_ij, |r_ij|) for each particle j ≠ i inside the kernel support of i.
+// Calls f(j, r_ij, |r_ij|) for each particle j ≠ i inside the kernel support of i, from the
+// grid's lists (built this step).
 template <class F>
 inline void for_each_neighbour(const Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                                Index i, F&& f) {
   const Vec2 xi = p.position[static_cast<std::size_t>(i)];
-  grid.for_each_candidate(xi, [&](Index j) {
-    if (j == i) return;
+  grid.for_each_listed(i, [&](Index j) {
     const Vec2 rij = xi - p.position[static_cast<std::size_t>(j)];
     const Real r2 = rij.squaredNorm();
     if (r2 >= ctx.support2) return;
