@@ -1,0 +1,140 @@
+// The built binary on tiny runs of the shipped presets, from a temporary folder.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "tests/support/process.h"
+#include "tests/support/run_support.h"
+
+using namespace overtop::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = OVERTOP_SOURCE_DIR;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = scratch_dir(name);
+  fs::create_directories(d);
+  return d;
+}
+
+std::vector<std::string> tiny_dam_break(std::vector<std::string> extra = {}) {
+  std::vector<std::string> args{"run", kSource + "/cases/dam_break.json", "--quiet",
+                                "--set", "dr0=0.0146", "--set", "duration=0.03",
+                                "--set", "output.width=320", "--set", "output.height=180"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+// Frames in an MP4, read by ffprobe (a separate program: the run itself never shells out).
+int ffprobe_frames(const fs::path& mp4, std::string* codec = nullptr) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=codec_name,nb_read_frames -of csv=p=0 '" + mp4.string() + "'";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return -1;
+  char buf[256] = {0};
+  const bool got = fgets(buf, sizeof buf, pipe) != nullptr;
+  pclose(pipe);
+  if (!got) return -1;
+  std::string line(buf);
+  const auto comma = line.find(',');
+  if (comma == std::string::npos) return -1;
+  if (codec) *codec = line.substr(0, comma);
+  return std::stoi(line.substr(comma + 1));
+}
+
+}  // namespace
+
+TEST(RunE2E, WritesEveryFileOfTheRunFolder) {
+  const fs::path dir = fresh_dir("e2e_files");
+  std::string out;
+  ASSERT_EQ(run_overtop(tiny_dam_break({"--set", "output.png=true", "--set", "output.vtk=true"}), dir, &out), 0) << out;
+  const fs::path run = dir / "out" / "dam_break";
+  for (const char* f : {"resolved.json", "summary.json", "diagnostics.csv", "probes/front.csv",
+                        "probes/wall_pressure.csv", "video.mp4", "frames/frame_000000.png",
+                        "vtk", "particles.pvd"})
+    EXPECT_TRUE(fs::exists(run / f)) << f;
+
+  const auto summary = read_json(run / "summary.json");
+  for (const char* key : {"case", "scheme", "particles", "steps", "sim_time_s", "wall_time_s",
+                          "particle_steps_per_s", "status", "metrics"})
+    EXPECT_TRUE(summary.contains(key)) << key;
+  EXPECT_EQ(summary["status"], "completed");
+  EXPECT_EQ(summary["case"], "dam_break");
+  EXPECT_GT(summary["particles"]["fluid"].get<int>(), 0);
+  EXPECT_GT(summary["particles"]["wall"].get<int>(), 0);
+
+  const Table front = read_csv(run / "probes" / "front.csv");
+  EXPECT_EQ(front.header, (std::vector<std::string>{"t [s]", "front_x [m]", "column_height [m]"}));
+  const Table diag = read_csv(run / "diagnostics.csv");
+  for (const char* c : {"t [s]", "dt [s]", "kinetic_energy [J/m]", "fluid_volume [m^2]", "max_speed [m/s]", "particles [-]"})
+    EXPECT_TRUE(diag.columns.count(c)) << c;
+
+  // One row, one frame per output instant: t = k/300 s for k = 0 … 9 (fps 30, playback 0.1).
+  EXPECT_EQ(front.rows(), 10u);
+  EXPECT_EQ(diag.rows(), 10u);
+  std::string codec;
+  EXPECT_EQ(ffprobe_frames(run / "video.mp4", &codec), 10);
+  EXPECT_EQ(codec, "h264");
+  EXPECT_EQ(summary["frames"], 10);
+
+  // Running it again takes a numbered sibling instead of mixing two runs.
+  ASSERT_EQ(run_overtop(tiny_dam_break(), dir, &out), 0) << out;
+  EXPECT_TRUE(fs::exists(dir / "out" / "dam_break-2" / "summary.json"));
+}
+
+TEST(RunE2E, OneAndTwoThreadsGiveByteIdenticalCsvs) {
+  const fs::path dir = fresh_dir("e2e_threads");
+  std::string out;
+  ASSERT_EQ(run_overtop(tiny_dam_break({"--threads", "1", "--out", "one", "--set", "output.video=false"}), dir, &out), 0) << out;
+  ASSERT_EQ(run_overtop(tiny_dam_break({"--threads", "2", "--out", "two", "--set", "output.video=false"}), dir, &out), 0) << out;
+  for (const char* f : {"diagnostics.csv", "probes/front.csv", "probes/wall_pressure.csv"}) {
+    const std::string a = read_text(dir / "one" / f), b = read_text(dir / "two" / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, b) << f;
+  }
+}
+
+TEST(RunE2E, InterruptLeavesPlayableVideoAndCompleteCsvs) {
+  const fs::path dir = fresh_dir("e2e_sigint");
+  const Child child = start_overtop(
+      {"run", kSource + "/cases/dam_break.json", "--quiet", "--out", "run", "--set", "dr0=0.0073",
+       "--set", "duration=5", "--set", "output.width=320", "--set", "output.height=180"},
+      dir, dir / "overtop.log");
+  // Wait for the first output instants (header + 2 rows), then Ctrl-C.
+  const fs::path diag = dir / "run" / "diagnostics.csv";
+  for (int i = 0; i < 600 && count_lines(diag) < 3; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_GE(count_lines(diag), 3u) << read_text(dir / "overtop.log");
+  kill(child.pid, SIGINT);
+  EXPECT_EQ(wait_exit(child), 130) << read_text(dir / "overtop.log");
+
+  const auto summary = read_json(dir / "run" / "summary.json");
+  EXPECT_EQ(summary["status"], "interrupted");
+  // Complete CSVs: every line has every column.
+  const Table d = read_csv(diag);
+  for (const auto& [name, column] : d.columns) EXPECT_EQ(column.size(), d.rows()) << name;
+  const Table f = read_csv(dir / "run" / "probes" / "front.csv");
+  EXPECT_EQ(f.rows(), d.rows());
+  EXPECT_EQ(ffprobe_frames(dir / "run" / "video.mp4"), static_cast<int>(d.rows()));
+}
+
+TEST(RunE2E, UnwritableVideoFailsBeforeSimulating) {
+  const fs::path dir = fresh_dir("e2e_badvideo");
+  fs::create_directories(dir / "run" / "video.mp4");  // a folder where the video file should go
+  std::string out;
+  const int code = run_overtop(tiny_dam_break({"--out", "run", "--overwrite"}), dir, &out);
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(out.find("video.mp4"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "run" / "diagnostics.csv") && count_lines(dir / "run" / "diagnostics.csv") > 1) << out;
+}
+
+TEST(RunE2E, BadPresetExitsTwoWithTheProblem) {
+  const fs::path dir = fresh_dir("e2e_badpreset");
+  std::string out;
+  EXPECT_EQ(run_overtop({"run", kSource + "/cases/dam_break.json", "--set", "dr0=-1"}, dir, &out), 2);
+  EXPECT_NE(out.find("/dr0: expected"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_EQ(run_overtop({"check", kSource + "/cases/dam_break.json"}, dir, &out), 0) << out;
+}
