@@ -300,5 +300,17 @@ TEST(PresetLoader, HugeFileIsRefusedUnread) {
   fs::remove(file);
 }
 
+// The shipped presets are the first users of every key.
+TEST(PresetLoader, EveryShippedCaseLoads) {
+  int count = 0;
+  for (const auto& entry : fs::directory_iterator(fs::path(OVERTOP_SOURCE_DIR) / "cases")) {
+    if (entry.path().extension() != ".json") continue;
+    LoadResult result = load_preset(entry.path(), {});
+    EXPECT_TRUE(result.ok()) << format_problems(result.problems);
+    ++count;
+  }
+  EXPECT_GT(count, 0);
+}
+
 }  // namespace
 }  // namespace overtop::app
