@@ -170,6 +170,9 @@ std::string closest_key(std::string_view word, const std::vector<std::string>& c
   std::string best;
   std::size_t best_distance = allowed + 1;
   for (const std::string& candidate : candidates) {
+    // The distance is at least the difference in length; skipping those keeps a huge key cheap.
+    std::size_t gap = word.size() > candidate.size() ? word.size() - candidate.size() : candidate.size() - word.size();
+    if (gap > allowed) continue;
     std::size_t distance = edit_distance(word, candidate);
     if (distance < best_distance) {
       best = candidate;
@@ -210,7 +213,7 @@ void JsonReader::report_unknown_keys() {
           suggestion.empty() ? (record.known.empty() ? "no key here"
                                                      : "a known key (one of " + list_names(record.known) + ")")
                              : "a known key (did you mean " + json_quoted(suggestion) + "?)";
-      add_problem(child_pointer(record.pointer, key), expected, json_quoted(key));
+      add_problem(child_pointer(record.pointer, key), expected, shorten(json_quoted(key)));
     }
   }
 }
@@ -343,7 +346,7 @@ std::size_t JsonObject::choice_index(std::string_view key, const std::vector<std
     auto it = value->is_string() ? std::find(names.begin(), names.end(), value->get<std::string>())
                                  : names.end();
     if (it != names.end()) result = static_cast<std::size_t>(it - names.begin());
-    else add_problem(key, "one of " + list_names(names), value->is_string() ? dump(*value) : describe(*value));
+    else add_problem(key, "one of " + list_names(names), value->is_string() ? shorten(dump(*value)) : describe(*value));
   }
   (*out_)[std::string(key)] = names[result];
   return result;
@@ -363,7 +366,7 @@ std::vector<std::size_t> JsonObject::choice_list(std::string_view key,
                                  : names.end();
       if (it == names.end()) {
         reader_->add_problem(child_pointer(pointer(key), i), "one of " + list_names(names),
-                             item.is_string() ? dump(item) : describe(item));
+                             item.is_string() ? shorten(dump(item)) : describe(item));
         continue;
       }
       result.push_back(static_cast<std::size_t>(it - names.begin()));

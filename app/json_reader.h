@@ -137,7 +137,6 @@ class JsonObject {
 
   /// A problem at this object's `key`.
   void add_problem(std::string_view key, std::string expected, std::string found);
-  JsonReader& reader() { return *reader_; }
 
  private:
   friend class JsonReader;

@@ -38,7 +38,6 @@ bool is_under(const std::string& pointer, const std::string& root) {
 // A --set argument. Overrides are applied to the document before it is read, so they pass
 // every check the file does.
 struct Override {
-  std::string argument;
   std::vector<std::string> path;  // key.path split at dots
   json value;
 };
@@ -46,7 +45,7 @@ struct Override {
 // Splits "a.b.0.c=value"; a problem (and nullopt) when there is no '=' or an empty segment.
 std::optional<Override> parse_override(const std::string& argument, std::vector<Problem>& problems) {
   std::size_t eq = argument.find('=');
-  Override o{argument, {}, {}};
+  Override o;
   if (eq != std::string::npos && eq > 0) {
     std::string key = argument.substr(0, eq);
     std::size_t start = 0;
