@@ -34,10 +34,15 @@ inline Table read_csv(const std::filesystem::path& path) {
   if (!f) throw std::runtime_error("cannot read " + path.string());
   Table t;
   std::string line, cell;
+  // Reference files may carry Windows line ends.
+  auto chomp = [](std::string& l) { if (!l.empty() && l.back() == '\r') l.pop_back(); };
   std::getline(f, line);
+  chomp(line);
   std::stringstream hs(line);
   while (std::getline(hs, cell, ',')) t.header.push_back(cell);
   while (std::getline(f, line)) {
+    chomp(line);
+    if (line.empty()) continue;
     std::stringstream ls(line);
     for (std::size_t c = 0; std::getline(ls, cell, ','); ++c) t.columns[t.header.at(c)].push_back(std::stod(cell));
   }
