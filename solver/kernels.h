@@ -9,9 +9,10 @@ namespace overtop::solver {
 
 class Kernel {
  public:
-  Kernel(KernelKind kind, Real h) : kind_(kind), h_(h) {
+  Kernel(KernelKind kind, Real h) : kind_(kind), h_(h), inv_h_(1.0 / h) {
     const Real h2 = h * h;
     norm_ = (kind == KernelKind::WendlandC2) ? 7.0 / (4.0 * kPi * h2) : 10.0 / (7.0 * kPi * h2);
+    norm_over_h2_ = norm_ / h2;
   }
 
   Real h() const { return h_; }
@@ -19,7 +20,7 @@ class Kernel {
   KernelKind kind() const { return kind_; }
 
   Real value(Real r) const {
-    const Real q = r / h_;
+    const Real q = r * inv_h_;
     if (q >= 2.0) return 0.0;
     if (kind_ == KernelKind::WendlandC2) {
       const Real a = 1.0 - 0.5 * q;
@@ -33,22 +34,23 @@ class Kernel {
 
   // dW/dr divided by r, so that ∇_i W_ij = (r_i − r_j) · gradient_factor(r); finite at r → 0.
   Real gradient_factor(Real r) const {
-    const Real q = r / h_;
+    const Real q = r * inv_h_;
     if (q >= 2.0) return 0.0;
-    const Real h2 = h_ * h_;
     if (kind_ == KernelKind::WendlandC2) {
       const Real a = 1.0 - 0.5 * q;
-      return -5.0 * norm_ * a * a * a / h2;  // dW/dq = −5 q a³ ⇒ dW/dr / r = −5 a³ / h²
+      return -5.0 * norm_over_h2_ * a * a * a;  // dW/dq = −5 q a³ ⇒ dW/dr / r = −5 a³ / h²
     }
-    if (q < 1.0) return norm_ * (-3.0 + 2.25 * q) / h2;
+    if (q < 1.0) return norm_over_h2_ * (-3.0 + 2.25 * q);
     const Real b = 2.0 - q;
-    return r > 0.0 ? -norm_ * 0.75 * b * b / (q * h2) : 0.0;
+    return r > 0.0 ? -norm_over_h2_ * 0.75 * b * b / q : 0.0;
   }
 
  private:
   KernelKind kind_;
   Real h_;
+  Real inv_h_;
   Real norm_;
+  Real norm_over_h2_;
 };
 
 }  // namespace overtop::solver

@@ -4,8 +4,9 @@
 
 namespace overtop::solver {
 
-inline Vec2 pressure_acceleration(Real mj, Real pi, Real rhoi, Real pj, Real rhoj, const Vec2& grad_w) {
-  return -mj * (pi / (rhoi * rhoi) + pj / (rhoj * rhoj)) * grad_w;
+// Takes p/ρ² of both particles, which the caller computes once per particle.
+inline Vec2 pressure_acceleration(Real mj, Real pi_over_rhoi2, Real pj_over_rhoj2, const Vec2& grad_w) {
+  return -mj * (pi_over_rhoi2 + pj_over_rhoj2) * grad_w;
 }
 
 }  // namespace overtop::solver

@@ -51,6 +51,15 @@ void WcsphScheme::compute_rates(Particles& p) {
   const Real g = ctx_.gravity.norm();
   const Real rho0 = ctx_.eos.rho0();
 
+  // Per-particle factors of the pair terms, once per evaluation instead of once per pair.
+  p_over_rho2_.resize(p.size());
+  volume_.resize(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    p_over_rho2_[ui] = p.pressure[ui] / (p.density[ui] * p.density[ui]);
+    volume_[ui] = p.mass[ui] / p.density[ui];
+  }
   rho_hydro_.resize(p.size());
   if (diffusion) {
 #pragma omp parallel for schedule(static)
@@ -70,7 +79,7 @@ void WcsphScheme::compute_rates(Particles& p) {
     }
     const Vec2 vi = p.velocity[ui];
     const Real rhoi = p.density[ui];
-    const Real pi = p.pressure[ui];
+    const Real pi_rho2 = p_over_rho2_[ui];
     const Real mui = rhoi * p.nu_effective[ui];
     Vec2 acc = ctx_.gravity;
     Real drho = 0.0;
@@ -89,8 +98,8 @@ void WcsphScheme::compute_rates(Particles& p) {
       drho += mj * (vi - vj_wall).dot(grad_w);
       if (diffusion && fluid_j)
         drho += density_diffusion_rate(delta_h_c0, rhoi, rhoj, rho_hydro_[ui], rho_hydro_[uj],
-                                       mj / rhoj, r2, ctx_.eta2, F);
-      acc += pressure_acceleration(mj, pi, rhoi, p.pressure[uj], rhoj, grad_w);
+                                       volume_[uj], r2, ctx_.eta2, F);
+      acc += pressure_acceleration(mj, pi_rho2, p_over_rho2_[uj], grad_w);
       if (artificial) {
         acc += artificial_viscosity_acceleration(mj, solver_.alpha, c0, h, 0.5 * (rhoi + rhoj), rij,
                                                  r2, ctx_.eta2, vi - vj_wall, grad_w);

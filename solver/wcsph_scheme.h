@@ -32,7 +32,9 @@ class WcsphScheme final : public Scheme {
   NeighborGrid grid_;
   GridBounds bounds_;
   Real surface_y_;              // reference height of the hydrostatic density (Fourtakas)
-  std::vector<Real> rho_hydro_; // scratch: hydrostatic density at each particle's height
+  std::vector<Real> rho_hydro_;    // scratch: hydrostatic density at each particle's height
+  std::vector<Real> p_over_rho2_;  // scratch: p/ρ²
+  std::vector<Real> volume_;       // scratch: m/ρ
 };
 
 }  // namespace overtop::solver
