@@ -6,7 +6,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
+#include "app/compare_plan.h"
+#include "app/compare_run.h"
 #include "app/interrupt.h"
 #include "app/preset_loader.h"
 #include "app/run_case.h"
@@ -69,6 +72,47 @@ int run_preset(const std::string& file, const std::vector<std::string>& sets, co
   return kExitFailed;
 }
 
+int exit_code(RunStatus status) {
+  switch (status) {
+    case RunStatus::Completed: return 0;
+    case RunStatus::Interrupted: return kExitInterrupted;
+    case RunStatus::Failed: return kExitFailed;
+  }
+  return kExitFailed;
+}
+
+int compare_preset(const CompareRequest& request, const CompareOptions& options) {
+  ComparePlanResult planned = plan_compare(request);
+  if (!planned.ok()) {
+    std::cerr << format_problems(planned.problems);
+    return kExitBadInput;
+  }
+  CompareOutcome outcome;
+  try {
+    outcome = run_compare(*planned.plan, options);
+  } catch (const RunFolderError& e) {
+    std::cerr << "overtop: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "overtop: compare failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  if (!options.quiet || outcome.status != RunStatus::Completed)
+    std::cerr << "overtop: compare " << status_name(outcome.status) << (outcome.message.empty() ? "" : ": ")
+              << outcome.message << "; results in " << outcome.folder.string() << "\n";
+  return exit_code(outcome.status);
+}
+
+std::string command_line(int argc, char** argv) {
+  std::string line = "overtop";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool plain = a.find_first_of(" \t'\"$`\\*?;&|<>(){}[]") == std::string::npos && !a.empty();
+    line += " " + (plain ? a : "'" + a + "'");
+  }
+  return line;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -97,9 +141,40 @@ int main(int argc, char** argv) {
   check->add_option("presets", check_files, "Preset JSON files")->required();
   check->add_option("--set", sets, "Override a preset value: key.path=value (repeatable)");
 
+  CLI::App* compare = app.add_subcommand(
+      "compare", "Run a preset with surface viscosity off and on (or a sweep) side by side into out/<name>-compare/");
+  CompareRequest request;
+  CompareOptions compare_options;
+  std::string compare_preset_file, nu_s, sweep;
+  compare->add_option("preset", compare_preset_file, "Preset JSON file (see cases/)")->required();
+  compare->add_option("--out", out_dir, "Compare folder (default out/<name>-compare/, numbered if it exists)");
+  compare->add_flag("--overwrite", compare_options.overwrite, "Allow --out to name a folder that is not empty");
+  CLI::Option* nu_s_option =
+      compare->add_option("--nu-s", nu_s, "One member per surface viscosity ν_S [m²/s], e.g. 0,0.0005,0.002 (0: off)");
+  CLI::Option* sweep_option =
+      compare->add_option("--sweep", sweep, "One member per value of a preset key: key.path=v1,v2,...");
+  nu_s_option->excludes(sweep_option);
+  compare->add_option("--set", sets, "Override a preset value in every member: key.path=value (repeatable)");
+  compare->add_option("--threads", threads, "OpenMP threads in all (default: all cores)")->check(CLI::Range(1, 256));
+  compare->add_option("--parallel", compare_options.parallel,
+                      "Members advanced at the same time (default: one per thread)")
+      ->check(CLI::Range(1, 256));
+  compare->add_flag("--quiet", compare_options.quiet, "No progress line");
+
   CLI11_PARSE(app, argc, argv);
   if (threads > 0) omp_set_num_threads(threads);
   if (!out_dir.empty()) options.out = out_dir;
+
+  if (*compare) {
+    request.preset_file = compare_preset_file;
+    request.sets = sets;
+    if (*nu_s_option) request.nu_s = nu_s;
+    if (*sweep_option) request.sweep = sweep;
+    if (!out_dir.empty()) compare_options.out = out_dir;
+    compare_options.threads = threads;
+    compare_options.command = command_line(argc, argv);
+    return compare_preset(request, compare_options);
+  }
 
   if (*check) return check_presets(check_files, sets);
   if (*run) return run_preset(preset, sets, options);

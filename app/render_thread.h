@@ -2,12 +2,15 @@
 // The render thread: owns the OSMesa and ImGui contexts (through FrameRenderer) and the video
 // encoder for its whole life; pops snapshots, draws, writes PNG/MP4/VTK, gives buffers back.
 // An error on this thread closes the queue (so the solver stops) and is rethrown by join().
+// `compare` hands it one queue per member: each frame pops one snapshot from every queue and
+// draws them side by side, so one GL context and one encoder serve all members.
 #include <condition_variable>
 #include <exception>
 #include <filesystem>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "app/output_spec.h"
 #include "app/snapshot_queue.h"
@@ -19,7 +22,8 @@ struct FrameJob {
   std::filesystem::path run_dir;
   OutputSpec output;
   render::RenderSpec render;  // range resolved
-  render::OverlayInfo overlay;
+  std::vector<render::OverlayInfo> overlays;  // one per queue, in queue order
+  std::string video_name = "video.mp4";       // in run_dir
 };
 
 class RenderThread {
@@ -27,6 +31,8 @@ class RenderThread {
   // Starts the thread and waits until the renderer and encoder are open, so a video file that
   // cannot be written fails before anything is simulated (rethrown here).
   RenderThread(FrameJob job, SnapshotQueue& queue);
+  /// Several queues (compare members), drawn side by side; VTK needs exactly one queue.
+  RenderThread(FrameJob job, std::vector<SnapshotQueue*> queues);
   ~RenderThread();
   RenderThread(const RenderThread&) = delete;
   RenderThread& operator=(const RenderThread&) = delete;
@@ -38,9 +44,10 @@ class RenderThread {
 
  private:
   void run();
+  void close_queues();
 
   FrameJob job_;
-  SnapshotQueue& queue_;
+  std::vector<SnapshotQueue*> queues_;
   std::thread thread_;
   std::mutex mutex_;
   std::condition_variable opened_cv_;

@@ -9,7 +9,6 @@
 #include "app/progress.h"
 #include "app/render_thread.h"
 #include "app/run_folder.h"
-#include "app/run_recorder.h"
 #include "app/snapshot_queue.h"
 #include "render/colormap.h"
 #include "render/default_range.h"
@@ -62,17 +61,82 @@ void write_json(const fs::path& path, const nlohmann::json& j) {
   if (!f) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
 }  // namespace
+
+CaseRun::CaseRun(const Preset& preset, const fs::path& folder) : preset_(preset), folder_(folder) {
+  write_json(folder_ / "resolved.json", preset_.resolved);
+  const auto start = Clock::now();
+  sim_ = std::make_unique<solver::Simulation>(preset_.spec);
+  recorder_ = std::make_unique<RunRecorder>(folder_, *sim_);
+  busy_seconds_ += seconds_since(start);
+}
+
+bool CaseRun::advance_to(double instant, const std::atomic<bool>* stop) {
+  const auto start = Clock::now();
+  report_ = sim_->advance_to(instant, stop);
+  busy_seconds_ += seconds_since(start);
+  if (report_.status == solver::StepStatus::Stopped) {
+    status_ = RunStatus::Interrupted;
+    message_ = "interrupted at t = " + std::to_string(sim_->state().time) + " s";
+    return false;
+  }
+  if (!report_.ok()) {
+    status_ = RunStatus::Failed;
+    message_ = report_.message;
+    return false;
+  }
+  return true;
+}
+
+std::vector<solver::ProbeReading> CaseRun::record() {
+  const auto start = Clock::now();
+  std::vector<solver::ProbeReading> readings = recorder_->record(*sim_, report_);
+  busy_seconds_ += seconds_since(start);
+  return readings;
+}
+
+void CaseRun::stop(RunStatus status, const std::string& message) {
+  status_ = status;
+  message_ = message;
+}
+
+void CaseRun::write_summary(int frames, double wall) const {
+  const solver::CaseSpec& spec = preset_.spec;
+  const solver::State& state = sim_->state();
+  const std::size_t fluid = state.fluid_count();
+  nlohmann::json summary;
+  summary["case"] = spec.name;
+  summary["scheme"] = spec.solver.scheme == solver::SchemeKind::Isph ? "isph" : "wcsph";
+  summary["particles"] = {{"fluid", fluid}, {"wall", state.particles.size() - fluid}};
+  summary["steps"] = state.step;
+  summary["sim_time_s"] = state.time;
+  summary["wall_time_s"] = wall;
+  summary["particle_steps_per_s"] =
+      wall > 0.0 ? static_cast<double>(state.particles.size()) * static_cast<double>(state.step) / wall : 0.0;
+  summary["status"] = status_name(status_);
+  if (!message_.empty()) summary["message"] = message_;
+  summary["surface_viscosity"] = {{"enabled", spec.surface_viscosity.enabled},
+                                  {"nu_s_m2_per_s", sim_->surface_viscosity()}};
+  summary["sound_speed_m_per_s"] = sim_->context().eos.c0();
+  summary["frames"] = frames;
+  summary["metrics"] = recorder_->metrics();
+  write_json(folder_ / "summary.json", summary);
+}
 
 RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   const solver::CaseSpec& spec = preset.spec;
   RunOutcome outcome;
   outcome.folder = prepare_run_folder(options.base, spec.name, options.out, options.overwrite);
-  write_json(outcome.folder / "resolved.json", preset.resolved);
 
-  const auto wall_start = std::chrono::steady_clock::now();
-  solver::Simulation sim(spec);
-  RunRecorder recorder(outcome.folder, sim);
+  const auto wall_start = Clock::now();
+  CaseRun run(preset, outcome.folder);
+  const solver::Simulation& sim = run.simulation();
 
   // Three buffers: one being filled, one being drawn, one waiting — enough to overlap the two
   // threads without holding many particle sets in memory.
@@ -81,27 +145,15 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   const OutputSpec& out = preset.output;
   if (out.video || out.png || out.vtk)
     renderer = std::make_unique<RenderThread>(
-        FrameJob{outcome.folder, out, resolve_render_spec(preset), overlay_info(preset, options.label)}, queue);
+        FrameJob{outcome.folder, out, resolve_render_spec(preset), {overlay_info(preset, options.label)}}, queue);
 
   Progress progress(spec.duration, !options.quiet);
-  solver::StepReport report;
-  outcome.status = RunStatus::Completed;
   const double interval = out.interval();
   for (long k = 0;; ++k) {
     const double instant = static_cast<double>(k) * interval;
     if (instant > spec.duration + 1e-12) break;
-    report = sim.advance_to(instant, &interrupt_flag());
-    if (report.status == solver::StepStatus::Stopped) {
-      outcome.status = RunStatus::Interrupted;
-      outcome.message = "interrupted at t = " + std::to_string(sim.state().time) + " s";
-      break;
-    }
-    if (!report.ok()) {
-      outcome.status = RunStatus::Failed;
-      outcome.message = report.message;
-      break;
-    }
-    std::vector<solver::ProbeReading> readings = recorder.record(sim, report);
+    if (!run.advance_to(instant, &interrupt_flag())) break;
+    std::vector<solver::ProbeReading> readings = run.record();
     if (renderer) {
       std::unique_ptr<solver::Snapshot> snapshot = queue.acquire();
       if (!snapshot) break;  // the render thread failed: join() below says why
@@ -119,31 +171,12 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
       renderer->join();
       outcome.frames = renderer->frames();
     } catch (const std::exception& e) {
-      outcome.status = RunStatus::Failed;
-      outcome.message = std::string("rendering failed: ") + e.what();
+      run.stop(RunStatus::Failed, std::string("rendering failed: ") + e.what());
     }
   }
-
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const solver::State& state = sim.state();
-  const std::size_t fluid = state.fluid_count();
-  nlohmann::json summary;
-  summary["case"] = spec.name;
-  summary["scheme"] = spec.solver.scheme == solver::SchemeKind::Isph ? "isph" : "wcsph";
-  summary["particles"] = {{"fluid", fluid}, {"wall", state.particles.size() - fluid}};
-  summary["steps"] = state.step;
-  summary["sim_time_s"] = state.time;
-  summary["wall_time_s"] = wall;
-  summary["particle_steps_per_s"] =
-      wall > 0.0 ? static_cast<double>(state.particles.size()) * static_cast<double>(state.step) / wall : 0.0;
-  summary["status"] = status_name(outcome.status);
-  if (!outcome.message.empty()) summary["message"] = outcome.message;
-  summary["surface_viscosity"] = {{"enabled", spec.surface_viscosity.enabled},
-                                  {"nu_s_m2_per_s", sim.surface_viscosity()}};
-  summary["sound_speed_m_per_s"] = sim.context().eos.c0();
-  summary["frames"] = outcome.frames;
-  summary["metrics"] = recorder.metrics();
-  write_json(outcome.folder / "summary.json", summary);
+  outcome.status = run.status();
+  outcome.message = run.message();
+  run.write_summary(outcome.frames, seconds_since(wall_start));
   return outcome;
 }
 
