@@ -2,12 +2,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 
 #include "app/json_reader.h"
 #include "solver/snapshot.h"
@@ -189,6 +191,9 @@ void read_solver(JsonObject root, solver::SolverSpec& s) {
   s.ppe.tolerance = ppe.number("tolerance", s.ppe.tolerance);
   s.ppe.max_iterations = ppe.integer("max_iterations", s.ppe.max_iterations);
   s.ppe.dirichlet_threshold = ppe.number("dirichlet_threshold", s.ppe.dirichlet_threshold);
+  s.ppe.preconditioner = ppe.choice("preconditioner", s.ppe.preconditioner,
+                                    {{"incomplete_lut", PpePreconditioner::IncompleteLut},
+                                     {"diagonal", PpePreconditioner::Diagonal}});
   JsonObject shifting = obj.object("shifting");
   s.shifting.enabled = shifting.boolean("enabled", s.shifting.enabled);
   s.shifting.coefficient = shifting.number("coefficient", s.shifting.coefficient);
@@ -263,6 +268,121 @@ void read_probes(JsonObject root, solver::CaseSpec& spec) {
   }
 }
 
+// A paddle displacement series: CSV with a header line, columns time (s) and displacement of the
+// face from rest (m); relative paths are taken from the preset's folder.
+void read_paddle_file(JsonObject& obj, const std::filesystem::path& preset_dir, solver::WaveSpec& w) {
+  std::filesystem::path path(w.file);
+  if (path.is_relative()) path = preset_dir / path;
+  std::ifstream in(path);
+  if (!in) {
+    obj.add_problem("file", "a readable CSV file (time [s], displacement [m]) relative to the preset",
+                    json_quoted(w.file) + " (" + std::strerror(errno) + ")");
+    return;
+  }
+  std::string line;
+  std::getline(in, line);  // header
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    double t = 0.0, x = 0.0;
+    char comma = 0;
+    std::istringstream ls(line);
+    if (!(ls >> t >> comma >> x) || comma != ',' || !std::isfinite(t) || !std::isfinite(x)) {
+      obj.add_problem("file", "rows \"time, displacement\" of two numbers",
+                      json_quoted(w.file) + " line " + std::to_string(row) + ": " + json_quoted(line));
+      return;
+    }
+    w.file_time.push_back(t);
+    w.file_displacement.push_back(x);
+  }
+}
+
+// DESIGN §4 `waves` and `damping_zone`, and the Mansard & Funke gauges.
+void read_waves(JsonObject root, const std::filesystem::path& preset_dir, solver::CaseSpec& spec) {
+  using solver::WaveType;
+  solver::WaveSpec& w = spec.waves;
+  JsonObject obj = root.object("waves");
+  w.type = obj.choice("type", w.type,
+                      {{"none", WaveType::None}, {"regular", WaveType::Regular}, {"solitary", WaveType::Solitary},
+                       {"jonswap", WaveType::Jonswap}, {"file", WaveType::File}});
+  if (w.type == WaveType::None) {
+    for (const char* key : {"height", "period", "depth", "ramp_time", "absorption", "absorption_drift_time",
+                            "paddle_x", "paddle_top", "paddle_layers", "start_time", "gamma", "seed",
+                            "components", "frequency_range", "file"})
+      obj.forbid(key, "no wavemaker without a \"type\"");
+  } else {
+    const bool spectral = w.type == WaveType::Jonswap;
+    std::string kind = "\"";  // += : GCC 12 -Wrestrict false positive (bug 105329)
+    kind += obj.string("type", "");
+    kind += "\" waves";
+    if (w.type != WaveType::File) {
+      obj.require("height", spectral ? "Hm0 (m)" : "the wave height H (m)");
+      w.height = obj.number("height", w.height);
+    } else {
+      obj.forbid("height", "\"file\" waves take the paddle motion from the file");
+    }
+    if (w.type == WaveType::Regular || spectral) {
+      obj.require("period", spectral ? "the peak period Tp (s)" : "the period T (s)");
+      w.period = obj.number("period", w.period);
+    } else {
+      obj.forbid("period", kind + " take no period");
+    }
+    obj.require("depth", "the still-water depth at the paddle (m)");
+    w.depth = obj.number("depth", w.depth);
+    obj.require("paddle_x", "the rest position of the paddle face (m)");
+    w.paddle_x = obj.number("paddle_x", w.paddle_x);
+    w.paddle_top = obj.number("paddle_top", w.paddle_top);
+    w.paddle_layers = obj.integer("paddle_layers", w.paddle_layers);
+    w.start_time = obj.number("start_time", w.start_time);
+    if (w.type == WaveType::Regular || spectral) w.ramp_time = obj.number("ramp_time", w.ramp_time);
+    else obj.forbid("ramp_time", kind + " take no ramp");
+    w.absorption = obj.boolean("absorption", w.absorption);
+    w.absorption_drift_time = obj.number("absorption_drift_time", w.absorption_drift_time);
+    if (spectral) {
+      w.gamma = obj.number("gamma", w.gamma);
+      const int seed = obj.integer("seed", static_cast<int>(w.seed));
+      need(obj, "seed", seed >= 0, "an integer >= 0", seed);
+      w.seed = static_cast<std::uint64_t>(std::max(seed, 0));
+      w.components = obj.integer("components", w.components);
+      Point range = obj.point("frequency_range", {w.f_min_over_fp, w.f_max_over_fp});
+      w.f_min_over_fp = range[0];
+      w.f_max_over_fp = range[1];
+    } else {
+      for (const char* key : {"gamma", "seed", "components", "frequency_range"})
+        obj.forbid(key, "only \"jonswap\" waves take it");
+    }
+    if (w.type == WaveType::File) {
+      obj.require("file", "a CSV file of the paddle displacement (time [s], displacement [m])");
+      w.file = obj.string("file", "");
+      if (!w.file.empty()) read_paddle_file(obj, preset_dir, w);
+    } else {
+      obj.forbid("file", "only \"file\" waves take it");
+    }
+  }
+
+  solver::DampingZoneSpec& z = spec.damping_zone;
+  const bool zone = root.has("damping_zone");
+  JsonObject dz = root.object("damping_zone");
+  z.enabled = dz.boolean("enabled", zone);
+  if (zone) {
+    dz.require("from_x", "where the zone starts (m)");
+    dz.require("to_x", "where it is strongest, the far end (m)");
+  }
+  z.from_x = dz.number("from_x", z.from_x);
+  z.to_x = dz.number("to_x", z.to_x);
+  z.strength = dz.number("strength", z.strength);
+
+  solver::ReflectionAnalysisSpec& r = spec.reflection;
+  JsonObject ra = root.object("reflection_analysis");
+  std::vector<std::string> gauges;
+  for (const solver::ProbeSpec& p : spec.probes)
+    if (p.type == solver::ProbeType::WaveGauge) gauges.push_back(p.name);
+  if (root.has("reflection_analysis")) ra.require("gauges", "three wave-gauge names");
+  for (std::size_t g : ra.choice_list("gauges", gauges)) r.gauges.push_back(gauges[g]);
+  r.from_t = ra.number("from_t", r.from_t);
+  r.depth = ra.number("depth", r.depth);
+}
+
 void read_output(JsonObject root, double duration, OutputSpec& out) {
   JsonObject obj = root.object("output");
   out.fps = obj.number("fps", out.fps);
@@ -309,7 +429,8 @@ void read_output(JsonObject root, double duration, OutputSpec& out) {
   out.vtk = obj.boolean("vtk", out.vtk);
 }
 
-void read_preset(JsonObject root, const std::string& default_name, Preset& preset) {
+void read_preset(JsonObject root, const std::string& default_name, const std::filesystem::path& preset_dir,
+                 Preset& preset) {
   solver::CaseSpec& spec = preset.spec;
   spec.name = root.string("name", default_name);
   if (!is_safe_name(spec.name))
@@ -324,6 +445,7 @@ void read_preset(JsonObject root, const std::string& default_name, Preset& prese
   read_solver(root, spec.solver);
   read_physics(root, spec);
   read_probes(root, spec);
+  read_waves(root, preset_dir, spec);
   read_output(root, spec.duration, preset.output);
 }
 
@@ -364,7 +486,8 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
   Preset preset;
   preset.source = file;
   JsonReader reader(file, *doc);
-  read_preset(reader.root(), std::filesystem::path(file).stem().string(), preset);
+  read_preset(reader.root(), std::filesystem::path(file).stem().string(),
+              std::filesystem::path(file).parent_path(), preset);
   reader.report_unknown_keys();
   std::vector<Problem> found = reader.problems();
 

@@ -1,6 +1,7 @@
 #include "run_recorder.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "solver/spec.h"
 
@@ -29,6 +30,24 @@ RunRecorder::RunRecorder(const fs::path& run_dir, const solver::Simulation& sim)
                                                                 : solver::fluid_height(spec);
   noise_settings_.reference_depth = d;
   noise_settings_.pressure_on_first_interior_layer = spec.solver.scheme == solver::SchemeKind::Isph;
+
+  if (sim.paddle())
+    paddle_csv_ = std::make_unique<CsvWriter>(
+        run_dir / "paddle.csv", std::vector<std::string>{"t [s]", "displacement [m]", "eta_at_paddle [m]"});
+  reflection_ = spec.reflection;
+  wave_depth_ = reflection_.depth > 0.0 ? reflection_.depth : spec.waves.depth;
+  wave_period_ = sim.paddle() ? sim.paddle()->period() : 0.0;
+  gravity_ = spec.gravity.norm();
+  for (const std::string& name : reflection_.gauges)
+    for (std::size_t k = 0; k < sim.probes().size(); ++k)
+      if (sim.probes()[k]->name() == name)
+        for (const solver::ProbeSpec& ps : spec.probes)
+          if (ps.name == name) {
+            reflection_probes_.push_back(k);
+            solver::GaugeRecord r;
+            r.x = ps.x;
+            reflection_records_.push_back(r);
+          }
 }
 
 std::vector<solver::ProbeReading> RunRecorder::record(solver::Simulation& sim, const solver::StepReport& last) {
@@ -43,6 +62,16 @@ std::vector<solver::ProbeReading> RunRecorder::record(solver::Simulation& sim, c
     for (std::size_t c = 0; c < columns.size() && c < rows[k].size(); ++c)
       readings.push_back({sim.probes()[k]->name(), columns[c].name, columns[c].unit, rows[k][c]});
   }
+
+  for (std::size_t g = 0; g < reflection_probes_.size(); ++g) {
+    const auto& row = rows[reflection_probes_[g]];
+    if (!row.empty() && t >= reflection_.from_t) {
+      reflection_records_[g].t.push_back(t);
+      reflection_records_[g].eta.push_back(row[0]);
+    }
+  }
+  end_time_ = t;
+  if (paddle_csv_) paddle_csv_->row({t, sim.paddle_displacement(), sim.paddle_gauge_elevation()});
 
   const solver::FlowDiagnostics d = sim.diagnostics();
   const solver::NoiseMetrics noise = solver::measure_noise(sim.state(), sim.context(), noise_settings_);
@@ -84,6 +113,26 @@ nlohmann::json RunRecorder::metrics() const {
   m["fluid_volume_change"] = initial_volume_ > 0.0 ? last_volume_ / initial_volume_ - 1.0 : 0.0;
   m["fluid_particles_initial"] = initial_particles_;
   m["fluid_particles_final"] = last_particles_;
+  if (reflection_records_.size() == 3 && wave_period_ > 0.0) {
+    // The longest whole number of wave periods in the window, so a regular wave falls on one bin.
+    const double t0 = reflection_.from_t;
+    const double periods = std::floor((end_time_ - t0) / wave_period_);
+    const double t1 = t0 + std::max(periods, 1.0) * wave_period_;
+    const solver::ReflectionReport r = solver::separate_incident_reflected(
+        reflection_records_, wave_depth_, gravity_, t0, t1, 0.5 / wave_period_, 3.0 / wave_period_);
+    nlohmann::json j;
+    j["method"] = "Mansard & Funke (1980), three gauges";
+    j["gauges"] = reflection_.gauges;
+    j["ok"] = r.ok;
+    j["window_s"] = {r.window_start, r.window_end};
+    j["incident_hm0_m"] = r.incident_hm0;
+    j["reflected_hm0_m"] = r.reflected_hm0;
+    j["incident_height_m"] = r.incident_height;
+    j["reflected_height_m"] = r.reflected_height;
+    j["reflection_coefficient"] = r.reflection_coefficient;
+    j["incident_peak_period_s"] = r.peak_period;
+    m["reflection"] = j;
+  }
   return m;
 }
 

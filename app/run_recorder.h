@@ -10,6 +10,7 @@
 
 #include "app/csv_writer.h"
 #include "solver/probes/noise_diagnostics.h"
+#include "solver/probes/reflection_analysis.h"
 #include "solver/simulation.h"
 
 namespace overtop::app {
@@ -20,7 +21,8 @@ class RunRecorder {
   // One row in every CSV, stamped with the simulation's own time. Also returns the probe
   // read-outs for the overlay.
   std::vector<solver::ProbeReading> record(solver::Simulation& sim, const solver::StepReport& last);
-  // Averages over the noise window and end-of-run numbers, for summary.json "metrics".
+  // Averages over the noise window and end-of-run numbers, for summary.json "metrics"; with
+  // reflection_analysis gauges also "reflection" (Mansard & Funke incident/reflected heights).
   nlohmann::json metrics() const;
 
  private:
@@ -39,6 +41,13 @@ class RunRecorder {
   double initial_volume_ = -1.0, last_volume_ = 0.0;
   std::size_t initial_particles_ = 0, last_particles_ = 0;
   double max_speed_in_window_ = 0.0;
+
+  // Wavemaker: paddle.csv, and the records of the Mansard & Funke gauges (solver::ReflectionAnalysisSpec).
+  std::unique_ptr<CsvWriter> paddle_csv_;
+  std::vector<std::size_t> reflection_probes_;  // indices into the simulation's probes
+  std::vector<solver::GaugeRecord> reflection_records_;
+  solver::ReflectionAnalysisSpec reflection_;
+  double wave_depth_ = 0.0, wave_period_ = 0.0, gravity_ = 9.81, end_time_ = 0.0;
 };
 
 }  // namespace overtop::app

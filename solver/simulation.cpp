@@ -1,6 +1,8 @@
 #include "simulation.h"
 
 #include "case_builder.h"
+#include "damping_zone.h"
+#include "probes/wave_gauge.h"
 
 namespace overtop::solver {
 
@@ -12,12 +14,42 @@ Simulation::Simulation(const CaseSpec& spec)
       scheme_(make_scheme(spec, state_)) {
   for (const ProbeSpec& ps : spec.probes)
     if (auto probe = make_probe(ps, spec)) probes_.push_back(std::move(probe));
+  if (spec.waves.type != WaveType::None) {
+    paddle_ = std::make_unique<PistonPaddle>(spec.waves, spec.gravity.norm());
+    still_level_ = still_water_level(spec);
+    const Particles& p = state_.particles;
+    paddle_rest_.assign(p.size(), Vec2::Zero());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == ParticleKind::Paddle) paddle_rest_[static_cast<std::size_t>(p.id[i])] = p.position[i];
+  }
+}
+
+void Simulation::move_paddle() {
+  Particles& p = state_.particles;
+  const Real t = state_.time;
+  const Real face = spec_.waves.paddle_x + paddle_now_.x;
+  if (spec_.waves.absorption && state_.last_dt > 0.0) {
+    const Real dx = absorption_gauge_offset(spec_.waves.depth, ctx_.kernel.support());
+    paddle_eta_ = surface_height_at(p, ctx_, face + dx, still_level_ - spec_.waves.depth) - still_level_;
+    paddle_->absorb(t, state_.last_dt, paddle_eta_, dx);
+  }
+  paddle_now_ = paddle_->motion(t + 0.5 * state_.last_dt);
+  const Vec2 shift(paddle_now_.x, 0.0), u(paddle_now_.u, 0.0), a(paddle_now_.a, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != ParticleKind::Paddle) continue;
+    p.position[i] = paddle_rest_[static_cast<std::size_t>(p.id[i])] + shift;
+    p.prescribed_velocity[i] = u;
+    p.prescribed_acceleration[i] = a;
+  }
 }
 
 Simulation::~Simulation() = default;
 
 StepReport Simulation::step() {
+  if (paddle_) move_paddle();
   StepReport report = scheme_->step(state_);
+  if (report.ok() && spec_.damping_zone.enabled)
+    apply_damping_zone(state_.particles, spec_.damping_zone, state_.last_dt);
   if (!integrity_) integrity_ = std::make_unique<IntegrityCheck>(spec_, state_.last_dt);
   if (!report.ok()) return report;
   StepReport checked = integrity_->check(state_);
@@ -97,6 +129,13 @@ void Simulation::fill_snapshot(Snapshot& out) const {
   for (const WallSpec& w : spec_.walls) {
     std::vector<std::array<float, 2>> line;
     for (const Vec2& q : w.points) line.push_back({static_cast<float>(q[0]), static_cast<float>(q[1])});
+    out.walls.push_back(std::move(line));
+  }
+  if (paddle_) {
+    WallSpec w = paddle_wall(spec_);
+    std::vector<std::array<float, 2>> line;
+    for (const Vec2& q : w.points)
+      line.push_back({static_cast<float>(q[0] + paddle_now_.x), static_cast<float>(q[1])});
     out.walls.push_back(std::move(line));
   }
   out.probes.clear();

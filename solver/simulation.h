@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "integrity_check.h"
+#include "piston_paddle.h"
 #include "probes/probe.h"
 #include "scheme.h"
 #include "snapshot.h"
@@ -40,6 +41,13 @@ class Simulation {
   const SphContext& context() const { return ctx_; }
   Real surface_viscosity() const { return nu_s_; }
 
+  /// The wavemaker, or null when the case has none.
+  const PistonPaddle* paddle() const { return paddle_.get(); }
+  /// Current displacement of the paddle face from rest (m); 0 without a paddle.
+  Real paddle_displacement() const { return paddle_now_.x; }
+  /// Elevation (m) last measured in front of the paddle for absorption (0 when off).
+  Real paddle_gauge_elevation() const { return paddle_eta_; }
+
   const std::vector<std::unique_ptr<Probe>>& probes() const { return probes_; }
   // One row per probe, in probes() order.
   std::vector<std::vector<Real>> sample_probes();
@@ -54,6 +62,18 @@ class Simulation {
   std::unique_ptr<Scheme> scheme_;
   std::unique_ptr<IntegrityCheck> integrity_;
   std::vector<std::unique_ptr<Probe>> probes_;
+
+  // Wavemaker hooks, outside the schemes so that WCSPH and ISPH share them: before each step the
+  // paddle's particles are put where the face is at the step's mid-time (estimated from the last
+  // dt) with the face's velocity and acceleration, which the schemes read through
+  // prescribed_velocity (continuity, Adami) and prescribed_acceleration (Adami's g − a_w); after
+  // each step the damping zone relaxes the fluid velocity.
+  void move_paddle();
+  std::unique_ptr<PistonPaddle> paddle_;
+  std::vector<Vec2> paddle_rest_;  // rest position by particle id (paddle particles only)
+  PaddleMotion paddle_now_;
+  Real paddle_eta_ = 0.0;
+  Real still_level_ = 0.0;
 };
 
 }  // namespace overtop::solver

@@ -1,5 +1,6 @@
 #pragma once
 // Plain description of a case: what the preset says, with defaults. No JSON here; app/ fills it.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,6 +32,7 @@ enum class KernelKind { WendlandC2, CubicSpline };
 enum class IntegratorKind { Symplectic, Verlet };
 enum class ViscosityModel { LaminarSps, Artificial };
 enum class PpeSource { DivergenceFree, DensityInvariant, Mixed };
+enum class PpePreconditioner { IncompleteLut, Diagonal };
 enum class TurbulenceModel { Sps, None };
 enum class SurfaceCriterion { KernelSum, PositionDivergence };
 
@@ -45,6 +47,7 @@ struct PpeSpec {
   Real tolerance = 1e-6;
   int max_iterations = 1000;
   Real dirichlet_threshold = 0.88;  // λ below which ISPH imposes p = 0
+  PpePreconditioner preconditioner = PpePreconditioner::IncompleteLut;  // of BiCGSTAB
 };
 
 struct ShiftingSpec {
@@ -96,6 +99,50 @@ struct ProbeSpec {
   Real direction = 1.0;          // surge front: +1 runs to +x, −1 to −x
 };
 
+// Piston wavemaker (DESIGN §2 Waves). The paddle is a vertical wall of moving particles whose
+// face rests at x = paddle_x, from the bed (still level − depth) to paddle_top; the fluid lies on
+// its +x side. The bed under its whole travel is laid by the case builder.
+enum class WaveType { None, Regular, Solitary, Jonswap, File };
+
+struct WaveSpec {
+  WaveType type = WaveType::None;
+  Real height = 0.0;     // m: H (regular, solitary) or Hm0 (JONSWAP)
+  Real period = 0.0;     // s: T (regular) or Tp (JONSWAP)
+  Real depth = 0.0;      // m, still-water depth at the paddle
+  Real ramp_time = -1.0; // s, cosine ramp-up of regular and JONSWAP motion; < 0: two periods
+  bool absorption = false;         // active absorption from the elevation at the paddle
+  Real absorption_drift_time = -1.0;  // s, leak time of the correction stroke; < 0: 10 periods
+  Real paddle_x = 0.0;   // m, rest position of the paddle face
+  Real paddle_top = 0.0; // m, top of the paddle; 0: the domain's top
+  int paddle_layers = 0; // 0: as walls, enough to fill the kernel support
+  Real start_time = 0.0; // s, the paddle rests until then
+  // JONSWAP, first order: random phases from `seed`, deterministic amplitudes √(2 S Δf).
+  Real gamma = 3.3;
+  std::uint64_t seed = 1;
+  int components = 100;
+  Real f_min_over_fp = 0.5, f_max_over_fp = 3.0;
+  // Paddle displacement from a time series (app/ reads the file): times ascending (s),
+  // displacement of the face from its rest position (m).
+  std::string file;
+  std::vector<Real> file_time, file_displacement;
+};
+
+// Absorbing zone at the far end (DESIGN §2): fluid velocity is relaxed towards rest with a rate
+// growing quadratically from 0 at from_x to `strength` at to_x (to_x < from_x damps towards −x).
+struct DampingZoneSpec {
+  bool enabled = false;
+  Real from_x = 0.0, to_x = 0.0;  // m
+  Real strength = 10.0;           // 1/s, relaxation rate at to_x
+};
+
+// Incident/reflected separation (Mansard & Funke 1980) from three wave gauges, over
+// [from_t, duration], written to summary.json.
+struct ReflectionAnalysisSpec {
+  std::vector<std::string> gauges;  // three wave-gauge probe names, empty: none
+  Real from_t = 0.0;                // s
+  Real depth = 0.0;                 // m, still depth at the gauges; 0: waves.depth
+};
+
 struct OpenSides {
   bool left = false, right = false, top = false, bottom = false;
 };
@@ -114,6 +161,9 @@ struct CaseSpec {
   TurbulenceSpec turbulence;
   SurfaceViscositySpec surface_viscosity;
   std::vector<ProbeSpec> probes;
+  WaveSpec waves;
+  DampingZoneSpec damping_zone;
+  ReflectionAnalysisSpec reflection;
   // Initial free-surface deflection for sloshing tests: η(x) = amplitude·cos(k (x − x0)).
   Real initial_wave_amplitude = 0.0;
   Real initial_wave_length = 0.0;

@@ -2,6 +2,8 @@
 
 #include "case_builder.h"
 #include "geometry.h"
+#include "piston_paddle.h"
+#include "probes/wave_gauge.h"
 
 #include <algorithm>
 #include <charconv>
@@ -99,11 +101,13 @@ Bounds bounds(const std::vector<Vec2>& points) {
   return b;
 }
 
-// Why fluid lattice points (as fill_fluid lays them) clash with the wall segment ab, or nothing:
-// a point closer than dr0/2 to the segment; a point within the band on the segment's
-// right-hand side where layer_wall puts `layers` rows of wall particles; or the segment running
-// through the block's interior (a wall along a lattice mid-line keeps exactly dr0/2 from every
-// point, yet still splits the block). Only the lattice window around the segment is visited.
+// Why fluid lattice points (as fill_fluid lays them) clash with the wall segment ab, or nothing.
+// The case builder drops lattice points closer than dr0/2 to a wall line or just past it, so a
+// polygon drawn along a slope, or a box ending a hair past a wall, is fine; what is refused is a
+// point at least dr0/2 deep on the segment's right-hand side, inside the band where layer_wall
+// puts `layers` rows of wall particles (the block reaches into the wall), or the segment running
+// through the block's interior (the block crosses the wall). Only the lattice window around the
+// segment is visited.
 std::optional<std::string> wall_hit(const Block& block, const Vec2& a, const Vec2& b, Real dr0,
                                     int layers) {
   // Cell-centred filling puts the first point dr0/2 inside a block edge that lies on a wall;
@@ -130,11 +134,9 @@ std::optional<std::string> wall_hit(const Block& block, const Vec2& a, const Vec
       if (x > hi.x()) break;
       const Vec2 p(x, y);
       if (!block.is_box && !inside_polygon(p, block.outline)) continue;
-      const Real d = distance_to_segment(p, a, b);
-      if (d < clearance) return "a wall within " + num(d) + " m of the fluid point " + point(p);
       const Real t = (p - a).dot(along);
       const Real side = (p - a).dot(right);
-      if (t >= 0.0 && t <= length && side > 0.0 && side < band)
+      if (t >= 0.0 && t <= length && side >= clearance && side < band)
         return "the fluid point " + point(p) + " among the wall's particles, " + num(side) +
                " m on its right-hand side (a wall lays its layers on the right, walking from its"
                " first point to its last: reverse its points?)";
@@ -163,6 +165,9 @@ class Checker {
     bool count_ok = check_particle_count();
     if (walls_ok && fluid_ok && count_ok && spec_.dr0 > 0.0) check_fluid_clear_of_walls();
     check_probes(domain_ok);
+    check_waves(domain_ok);
+    check_damping_zone(domain_ok);
+    check_reflection();
     return std::move(problems_);
   }
 
@@ -342,23 +347,126 @@ class Checker {
   }
 
   void check_fluid_clear_of_walls() {
+    std::vector<WallSpec> walls = spec_.walls;
+    const WallSpec paddle = paddle_wall(spec_);
+    if (!paddle.points.empty()) walls.push_back(paddle);
     for (std::size_t i = 0; i < spec_.fluid.size(); ++i) {
       Block block = to_block(spec_.fluid[i], index_path("/fluid", i));
       std::optional<std::string> hit;
-      for (std::size_t w = 0; w < spec_.walls.size() && !hit; ++w) {
-        const std::vector<Vec2>& pts = spec_.walls[w].points;
+      for (std::size_t w = 0; w < walls.size() && !hit; ++w) {
+        const std::vector<Vec2>& pts = walls[w].points;
         for (std::size_t k = 1; k < pts.size() && !hit; ++k) {
-          const int layers = spec_.walls[w].layers > 0 ? spec_.walls[w].layers : default_wall_layers(spec_);
+          const int layers = walls[w].layers > 0 ? walls[w].layers : default_wall_layers(spec_);
           hit = wall_hit(block, pts[k - 1], pts[k], spec_.dr0, layers);
-          if (hit) *hit += " (wall " + std::to_string(w) + ", segment " + std::to_string(k - 1) + ")";
+          if (hit)
+            *hit += w < spec_.walls.size()
+                        ? " (wall " + std::to_string(w) + ", segment " + std::to_string(k - 1) + ")"
+                        : std::string(" (the paddle at waves.paddle_x)");
         }
       }
       if (hit)
         add(block.path,
-            "fluid clear of the walls (no lattice point closer than dr0/2 = " + num(0.5 * spec_.dr0) +
-                " m to a wall)",
+            "fluid on the open side of the walls (lattice points within dr0/2 = " + num(0.5 * spec_.dr0) +
+                " m of a wall are left out; none may lie among a wall's particle layers)",
             *hit);
     }
+  }
+
+  void check_waves(bool domain_ok) {
+    const WaveSpec& w = spec_.waves;
+    if (w.type == WaveType::None) return;
+    const Real g = spec_.gravity.norm();
+    const bool needs_height = w.type != WaveType::File;
+    const bool needs_period = w.type == WaveType::Regular || w.type == WaveType::Jonswap;
+    need(w.depth > 0.0, "/waves/depth", "a number > 0 (m), the still depth at the paddle", w.depth);
+    if (needs_height) need(w.height > 0.0, "/waves/height", "a number > 0 (m)", w.height);
+    if (needs_period) need(w.period > 0.0, "/waves/period", "a number > 0 (s)", w.period);
+    need(w.start_time >= 0.0, "/waves/start_time", "a number >= 0 (s)", w.start_time);
+    need(w.ramp_time >= 0.0 || w.ramp_time == -1.0, "/waves/ramp_time",
+         "a number >= 0 (s), or -1 for two periods", w.ramp_time);
+    need(w.paddle_layers >= 0, "/waves/paddle_layers", "an integer >= 0 (0: as walls)", w.paddle_layers);
+    if (w.absorption && w.type == WaveType::File)
+      add("/waves/absorption", "false for \"file\" waves (absorption needs the target elevation)", "true");
+    if (w.type == WaveType::Jonswap) {
+      need(w.gamma >= 1.0 && w.gamma <= 20.0, "/waves/gamma", "a peak enhancement in [1, 20]", w.gamma);
+      need(w.components >= 1 && w.components <= 5000, "/waves/components", "an integer in [1, 5000]",
+           w.components);
+      if (!(w.f_min_over_fp > 0.0 && w.f_min_over_fp < 1.0 && w.f_max_over_fp > 1.0 && w.f_max_over_fp <= 10.0))
+        add("/waves/frequency_range", "[f_min/fp, f_max/fp] with 0 < f_min/fp < 1 < f_max/fp <= 10",
+            point(Vec2(w.f_min_over_fp, w.f_max_over_fp)));
+    }
+    if (w.type == WaveType::File) {
+      bool ascending = w.file_time.size() >= 2 && w.file_time.size() == w.file_displacement.size();
+      for (std::size_t i = 1; ascending && i < w.file_time.size(); ++i) ascending = w.file_time[i] > w.file_time[i - 1];
+      if (!ascending)
+        add("/waves/file", "a time series of at least 2 rows with times strictly ascending",
+            count_text(w.file_time.size(), "row"));
+    }
+    if (!(w.depth > 0.0) || (needs_height && !(w.height > 0.0)) || (needs_period && !(w.period > 0.0))) return;
+    // Waves the paddle cannot make: Miche's limit H/L = 0.142 tanh(kd) for regular waves, the
+    // highest solitary wave H/d ≈ 0.78 (McCowan 1894).
+    if (w.type == WaveType::Regular) {
+      const Real L = wavelength(w.period, w.depth, g);
+      const Real limit = 0.142 * std::tanh(2.0 * kPi * w.depth / L) * L;
+      if (w.height > limit)
+        add("/waves/height", "a height below Miche's breaking limit 0.142 L tanh(kd) = " + approx(limit) +
+                                 " m (L = " + approx(L) + " m)",
+            num(w.height));
+    }
+    if (w.type == WaveType::Solitary && w.height > 0.78 * w.depth)
+      add("/waves/height", "a solitary wave height <= 0.78 depth = " + approx(0.78 * w.depth) + " m", num(w.height));
+    if (!domain_ok || !(spec_.dr0 > 0.0)) return;
+    const Real still = still_water_level(spec_);
+    const Real bed = still - w.depth;
+    const PaddleTravel travel = paddle_travel(w, g);
+    const int layers = w.paddle_layers > 0 ? w.paddle_layers : default_wall_layers(spec_);
+    const Real back = w.paddle_x - travel.back - (layers + 1) * spec_.dr0;
+    if (back < spec_.domain.min.x() || w.paddle_x + travel.forward > spec_.domain.max.x())
+      add("/waves/paddle_x",
+          "a paddle whose travel and " + std::to_string(layers) + " particle layers stay inside the domain (from " +
+              approx(travel.back) + " m back to " + approx(travel.forward) + " m forward)",
+          num(w.paddle_x) + " (reaches " + approx(back) + " m)");
+    if (bed - layers * spec_.dr0 < spec_.domain.min.y() - 1e-9)
+      add("/waves/depth",
+          "a depth whose bed (still level " + approx(still) + " m − depth) with its layers lies inside the domain",
+          num(w.depth));
+    const Real top = w.paddle_top > 0.0 ? w.paddle_top : spec_.domain.max.y();
+    if (!(top > still) || top > spec_.domain.max.y() + 1e-9)
+      add("/waves/paddle_top", "0 (the domain's top) or a height above the still level " + approx(still) +
+                                   " m, inside the domain",
+          num(w.paddle_top));
+  }
+
+  void check_damping_zone(bool domain_ok) {
+    const DampingZoneSpec& z = spec_.damping_zone;
+    if (!z.enabled) return;
+    need(z.strength > 0.0, "/damping_zone/strength", "a number > 0 (1/s)", z.strength);
+    if (z.from_x == z.to_x)
+      add("/damping_zone", "from_x different from to_x (m)", "both " + num(z.from_x));
+    if (!domain_ok) return;
+    for (auto [key, x] : {std::pair<const char*, Real>{"/damping_zone/from_x", z.from_x}, {"/damping_zone/to_x", z.to_x}})
+      if (x < spec_.domain.min.x() || x > spec_.domain.max.x())
+        add(key, "an x inside the domain [" + num(spec_.domain.min.x()) + ", " + num(spec_.domain.max.x()) + "] (m)",
+            num(x));
+  }
+
+  void check_reflection() {
+    const ReflectionAnalysisSpec& r = spec_.reflection;
+    if (r.gauges.empty()) return;
+    if (r.gauges.size() != 3) {
+      add("/reflection_analysis/gauges", "three wave-gauge names", count_text(r.gauges.size(), "name"));
+      return;
+    }
+    std::vector<Real> xs;
+    for (const std::string& name : r.gauges)
+      for (const ProbeSpec& p : spec_.probes)
+        if (p.name == name && p.type == ProbeType::WaveGauge) xs.push_back(p.x);
+    if (xs.size() != 3 || xs[0] == xs[1] || xs[1] == xs[2] || xs[0] == xs[2])
+      add("/reflection_analysis/gauges", "three wave gauges at different x", count_text(xs.size(), "gauge"));
+    need(r.from_t >= 0.0 && r.from_t < spec_.duration, "/reflection_analysis/from_t",
+         "a time in [0, duration) (s)", r.from_t);
+    if (!(r.depth > 0.0) && !(spec_.waves.depth > 0.0))
+      add("/reflection_analysis/depth", "a number > 0 (m) when the case has no waves.depth", num(r.depth));
   }
 
   void check_probes(bool domain_ok) {
@@ -412,6 +520,11 @@ double estimated_particle_count(const CaseSpec& spec) {
   for (const WallSpec& w : spec.walls) {
     double layers = w.layers > 0 ? w.layers : default_wall_layers(spec);
     wall_particles += (polyline_length(w.points) / spec.dr0 + 1.0) * layers;
+  }
+  const WallSpec paddle = paddle_wall(spec);
+  if (!paddle.points.empty()) {
+    const double layers = paddle.layers > 0 ? paddle.layers : default_wall_layers(spec);
+    wall_particles += (polyline_length(paddle.points) / spec.dr0 + 1.0) * layers;
   }
   return area / (spec.dr0 * spec.dr0) + wall_particles;
 }

@@ -39,17 +39,31 @@ TEST(PresetCheck, FluidOutsideDomain) {
 }
 
 TEST(PresetCheck, FluidOverlappingWall) {
-  EXPECT_EQ(problems({{"fluid", {{{"box", {{"min", {-0.002, 0}}, {"max", {0.2, 0.3}}}}}}}}),
-            "cases/x.json: /fluid/0/box: expected fluid clear of the walls (no lattice point closer than "
-            "dr0/2 = 0.005 m to a wall), found a wall within 0.003 m of the fluid point [0.003, 0.005] "
+  // A block reaching into the left wall's particle layers (lattice points 7 mm deep behind it).
+  EXPECT_EQ(problems({{"fluid", {{{"box", {{"min", {-0.012, 0}}, {"max", {0.2, 0.3}}}}}}}}),
+            "cases/x.json: /fluid/0/box: expected fluid on the open side of the walls (lattice points within "
+            "dr0/2 = 0.005 m of a wall are left out; none may lie among a wall's particle layers), found the "
+            "fluid point [-0.007, 0.005] among the wall's particles, 0.007 m on its right-hand side (a wall "
+            "lays its layers on the right, walking from its first point to its last: reverse its points?) "
             "(wall 0, segment 0)\n");
+}
+
+TEST(PresetCheck, LatticePointsWithinHalfASpacingOfAWallAreLeftOut) {
+  // Since the case builder drops lattice points closer than dr0/2 to a wall (issue 10: a fluid
+  // polygon drawn along a slope), a box ending 2 mm past the left wall line is accepted; and a
+  // polygon whose lower edge is a 1:3 slope wall.
+  EXPECT_TRUE(load_patched({{"fluid", {{{"box", {{"min", {-0.002, 0}}, {"max", {0.2, 0.3}}}}}}}}).ok());
+  EXPECT_TRUE(load_patched({{"walls", {{{"points", {{0, 0.4}, {0, 0}, {0.6, 0.2}, {0.6, 0.4}}}}}},
+                            {"fluid", {{{"polygon", {{0, 0}, {0.6, 0.2}, {0.6, 0.3}, {0, 0.3}}}}}}})
+                  .ok());
 }
 
 TEST(PresetCheck, FluidOnTheWallParticleSide) {
   // The tank drawn the other way round puts its wall layers inside the water.
   EXPECT_EQ(problems({{"walls", {{{"points", {{0.6, 0.4}, {0.6, 0}, {0, 0}, {0, 0.4}}}}}}}),
-            "cases/x.json: /fluid/0/box: expected fluid clear of the walls (no lattice point closer than "
-            "dr0/2 = 0.005 m to a wall), found the fluid point [0.005, 0.005] among the wall's particles, "
+            "cases/x.json: /fluid/0/box: expected fluid on the open side of the walls (lattice points within "
+            "dr0/2 = 0.005 m of a wall are left out; none may lie among a wall's particle layers), found the "
+            "fluid point [0.005, 0.005] among the wall's particles, "
             "0.005 m on its right-hand side (a wall lays its layers on the right, walking from its first "
             "point to its last: reverse its points?) (wall 0, segment 1)\n");
 }

@@ -1,0 +1,308 @@
+#include "piston_paddle.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "probes/wave_gauge.h"
+
+namespace overtop::solver {
+
+Real wave_number(Real omega, Real depth, Real g) {
+  if (!(omega > 0.0 && depth > 0.0 && g > 0.0)) return 0.0;
+  const Real k_deep = omega * omega / g;
+  // Eckart's explicit estimate, then Newton on F(k) = g k tanh(kd) − ω².
+  Real k = k_deep / std::sqrt(std::tanh(k_deep * depth));
+  for (int it = 0; it < 50; ++it) {
+    const Real th = std::tanh(k * depth);
+    const Real f = g * k * th - omega * omega;
+    const Real df = g * th + g * k * depth * (1.0 - th * th);
+    const Real step = f / df;
+    k -= step;
+    if (std::abs(step) < 1e-14 * k) break;
+  }
+  return k;
+}
+
+Real wavelength(Real period, Real depth, Real g) {
+  if (!(period > 0.0)) return 0.0;
+  return 2.0 * kPi / wave_number(2.0 * kPi / period, depth, g);
+}
+
+Real piston_height_to_stroke(Real kd) {
+  return 2.0 * (std::cosh(2.0 * kd) - 1.0) / (std::sinh(2.0 * kd) + 2.0 * kd);
+}
+
+namespace {
+
+// Goring (1978): the solitary wave's extent is taken where sech²θ has fallen to 2e-3 (θ = 3.8),
+// which is where the paddle starts and stops.
+constexpr Real kSolitaryHalfWidth = 3.8;
+
+}  // namespace
+
+PistonPaddle::PistonPaddle(const WaveSpec& spec, Real g) : spec_(spec), g_(g) {
+  const Real d = spec.depth;
+  switch (spec.type) {
+    case WaveType::Regular: {
+      period_ = spec.period;
+      omega_ = 2.0 * kPi / spec.period;
+      k_ = wave_number(omega_, d, g);
+      stroke_ = spec.height / piston_height_to_stroke(k_ * d);
+      break;
+    }
+    case WaveType::Solitary: {
+      // Goring (1978), eqs. 3.31–3.34: η = H sech²(κ (c t − X)), κ = sqrt(3H/(4d³)),
+      // c = sqrt(g (d + H)), and the paddle follows dX/dt = c η/(d + η), which integrates to
+      // X = (H/(κ d)) tanh(κ (c t − X)): full stroke S = 2H/(κ d).
+      kappa_ = std::sqrt(3.0 * spec.height / (4.0 * d * d * d));
+      c_ = std::sqrt(g * (d + spec.height));
+      stroke_ = 2.0 * spec.height / (kappa_ * d);
+      t0_ = (kSolitaryHalfWidth / kappa_ + 0.5 * stroke_) / c_;
+      period_ = 2.0 * t0_;
+      break;
+    }
+    case WaveType::Jonswap: {
+      period_ = spec.period;
+      components_ = jonswap_components(spec.height, spec.period, spec.gamma, spec.components,
+                                       spec.f_min_over_fp, spec.f_max_over_fp, spec.seed);
+      for (const WaveComponent& c : components_) {
+        const Real k = wave_number(2.0 * kPi * c.frequency, d, g);
+        component_k_.push_back(k);
+        component_stroke_.push_back(2.0 * c.amplitude / piston_height_to_stroke(k * d));
+      }
+      break;
+    }
+    case WaveType::File: {
+      if (spec.file_time.size() >= 2) period_ = spec.file_time.back() - spec.file_time.front();
+      Real lo = 0.0, hi = 0.0;
+      for (Real x : spec.file_displacement) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+      stroke_ = hi - lo;
+      break;
+    }
+    case WaveType::None: break;
+  }
+  ramp_time_ = spec.ramp_time >= 0.0 ? spec.ramp_time : 2.0 * period_;
+}
+
+// Cosine ramp r(t) = (1 − cos(π t/T_r))/2 over the first T_r seconds: zero displacement, velocity
+// and acceleration jump at the start.
+Real PistonPaddle::ramp(Real t, Real& dr, Real& ddr) const {
+  dr = ddr = 0.0;
+  if (t <= 0.0) return 0.0;
+  if (t >= ramp_time_ || ramp_time_ <= 0.0) return 1.0;
+  const Real w = kPi / ramp_time_;
+  dr = 0.5 * w * std::sin(w * t);
+  ddr = 0.5 * w * w * std::cos(w * t);
+  return 0.5 * (1.0 - std::cos(w * t));
+}
+
+PaddleMotion PistonPaddle::regular(Real t) const {
+  Real dr, ddr;
+  const Real r = ramp(t, dr, ddr);
+  // X = r(t) (S/2) sin ωt sends η = r (H/2) cos(ωt − kx) (Dean & Dalrymple 1991, §6.2).
+  const Real a = 0.5 * stroke_, s = std::sin(omega_ * t), c = std::cos(omega_ * t);
+  PaddleMotion m;
+  m.x = r * a * s;
+  m.u = dr * a * s + r * a * omega_ * c;
+  m.a = ddr * a * s + 2.0 * dr * a * omega_ * c - r * a * omega_ * omega_ * s;
+  return m;
+}
+
+PaddleMotion PistonPaddle::solitary(Real t) const {
+  const Real H = spec_.height, d = spec_.depth;
+  const Real tau = t - t0_;
+  const Real A = 0.5 * stroke_;
+  // Newton on F(X) = X − A tanh(κ (c τ − X)); F' = 1 + A κ sech² > 0, so it converges.
+  Real X = std::clamp(c_ * tau, -A, A);
+  for (int it = 0; it < 60; ++it) {
+    const Real th = std::tanh(kappa_ * (c_ * tau - X));
+    const Real f = X - A * th;
+    const Real df = 1.0 + A * kappa_ * (1.0 - th * th);
+    X -= f / df;
+    if (std::abs(f) < 1e-15 * (A + 1.0)) break;
+  }
+  const Real theta = kappa_ * (c_ * tau - X);
+  const Real th = std::tanh(theta);
+  const Real sech2 = 1.0 - th * th;
+  const Real eta = H * sech2;
+  PaddleMotion m;
+  m.x = X + A;  // the face starts at rest and ends a full stroke forward
+  m.u = c_ * eta / (d + eta);
+  const Real deta_dt = -2.0 * H * sech2 * th * kappa_ * (c_ - m.u);
+  m.a = c_ * d / ((d + eta) * (d + eta)) * deta_dt;
+  return m;
+}
+
+PaddleMotion PistonPaddle::jonswap(Real t) const {
+  Real dr, ddr;
+  const Real r = ramp(t, dr, ddr);
+  Real x = 0.0, u = 0.0, a = 0.0;
+  for (std::size_t n = 0; n < components_.size(); ++n) {
+    const Real w = 2.0 * kPi * components_[n].frequency;
+    const Real half = 0.5 * component_stroke_[n];
+    const Real s = std::sin(w * t + components_[n].phase), c = std::cos(w * t + components_[n].phase);
+    x += half * s;
+    u += half * w * c;
+    a -= half * w * w * s;
+  }
+  return {r * x, dr * x + r * u, ddr * x + 2.0 * dr * u + r * a};
+}
+
+// Catmull-Rom cubic through the samples: velocity continuous, so the wall's continuity term
+// does not see jumps between samples.
+PaddleMotion PistonPaddle::from_file(Real t) const {
+  const std::vector<Real>& ts = spec_.file_time;
+  const std::vector<Real>& xs = spec_.file_displacement;
+  PaddleMotion m;
+  if (ts.size() < 2) return m;
+  if (t <= ts.front()) return {xs.front(), 0.0, 0.0};
+  if (t >= ts.back()) return {xs.back(), 0.0, 0.0};
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(ts.begin(), ts.end(), t) - ts.begin()) - 1;
+  const std::size_t n = ts.size();
+  auto slope = [&](std::size_t k) {
+    const std::size_t a = k == 0 ? 0 : k - 1, b = std::min(k + 1, n - 1);
+    return (xs[b] - xs[a]) / (ts[b] - ts[a]);
+  };
+  const Real h = ts[i + 1] - ts[i];
+  const Real s = (t - ts[i]) / h;
+  const Real p0 = xs[i], p1 = xs[i + 1], m0 = slope(i) * h, m1 = slope(i + 1) * h;
+  const Real s2 = s * s, s3 = s2 * s;
+  m.x = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
+  m.u = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * m1) / h;
+  m.a = ((12 * s - 6) * p0 + (6 * s - 4) * m0 + (-12 * s + 6) * p1 + (6 * s - 2) * m1) / (h * h);
+  return m;
+}
+
+PaddleMotion PistonPaddle::target(Real t) const {
+  const Real local = t - spec_.start_time;
+  if (local <= 0.0 && spec_.type != WaveType::File) return {};
+  switch (spec_.type) {
+    case WaveType::Regular: return regular(local);
+    case WaveType::Solitary: return solitary(local);
+    case WaveType::Jonswap: return jonswap(local);
+    case WaveType::File: return from_file(local);
+    case WaveType::None: break;
+  }
+  return {};
+}
+
+Real PistonPaddle::target_elevation(Real t, Real dx) const {
+  const Real local = t - spec_.start_time;
+  if (local <= 0.0) return 0.0;
+  Real dr, ddr;
+  switch (spec_.type) {
+    case WaveType::Regular:
+      return ramp(local, dr, ddr) * 0.5 * spec_.height * std::cos(omega_ * local - k_ * dx);
+    case WaveType::Solitary: {
+      const PaddleMotion m = solitary(local);
+      const Real th = std::tanh(kappa_ * (c_ * (local - t0_) - (m.x - 0.5 * stroke_) - dx));
+      return spec_.height * (1.0 - th * th);
+    }
+    case WaveType::Jonswap: {
+      Real eta = 0.0;
+      for (std::size_t n = 0; n < components_.size(); ++n)
+        eta += components_[n].amplitude *
+               std::cos(2.0 * kPi * components_[n].frequency * local + components_[n].phase - component_k_[n] * dx);
+      return ramp(local, dr, ddr) * eta;
+    }
+    case WaveType::File:
+    case WaveType::None: break;
+  }
+  return 0.0;
+}
+
+PaddleMotion PistonPaddle::motion(Real t) const {
+  PaddleMotion m = target(t);
+  m.x += correction_x_;
+  m.u += correction_u_;
+  m.a += correction_a_;
+  return m;
+}
+
+Real absorption_gauge_offset(Real depth, Real support) { return std::max(0.5 * depth, support); }
+
+void PistonPaddle::absorb(Real t, Real dt, Real eta_measured, Real dx) {
+  if (!(dt > 0.0)) return;
+  const Real filter_time = std::max(period_ / 20.0, 4.0 * dt);
+  if (!filter_started_) {
+    eta_filtered_ = eta_measured;
+    filter_started_ = true;
+  } else {
+    eta_filtered_ += (eta_measured - eta_filtered_) * std::min(1.0, dt / filter_time);
+  }
+  // The filter's output lags by about filter_time; the target is lagged the same way so that
+  // it cancels the generated wave and leaves the reflected one.
+  const Real reflected = eta_filtered_ - target_elevation(t - filter_time, dx);
+  // The reflected wave seen dx in front of the face reaches the face dx/c later: the correction
+  // uses the value measured dx/c ago (less the filter's lag), so it acts on the wave that is at
+  // the face now. c = sqrt(g d), the speed of the long waves that need absorbing most.
+  history_.push_back({t, reflected});
+  const Real delay = std::max(0.0, dx / std::sqrt(g_ * spec_.depth) - filter_time);
+  const Real wanted = t - delay;
+  while (history_.size() > 2 && history_[1].first <= wanted) history_.pop_front();
+  Real eta_r = history_.front().second;
+  if (history_.size() >= 2 && history_[0].first < wanted) {
+    const auto& a = history_[0];
+    const auto& b = history_[1];
+    eta_r = a.second + (b.second - a.second) * std::clamp((wanted - a.first) / (b.first - a.first), 0.0, 1.0);
+  }
+  const Real drift_time = spec_.absorption_drift_time > 0.0 ? spec_.absorption_drift_time : 10.0 * period_;
+  // Schäffer & Klopman (2000): ΔU = −sqrt(g/d) η_R; the leak −X_c/τ keeps the mean position.
+  const Real u_new = -std::sqrt(g_ / spec_.depth) * eta_r - correction_x_ / drift_time;
+  correction_a_ = (u_new - correction_u_) / dt;
+  correction_u_ = u_new;
+  correction_x_ += correction_u_ * dt;
+}
+
+PaddleTravel paddle_travel(const WaveSpec& spec, Real g) {
+  PaddleTravel travel;
+  if (spec.type == WaveType::None || !(spec.depth > 0.0) || !(g > 0.0)) return travel;
+  const PistonPaddle paddle(spec, g);
+  switch (spec.type) {
+    case WaveType::Regular: travel = {0.5 * paddle.stroke(), 0.5 * paddle.stroke()}; break;
+    case WaveType::Solitary: travel = {0.0, paddle.stroke()}; break;
+    case WaveType::Jonswap: {
+      // The largest excursion over one repeat period 1/Δf of the synthesised signal.
+      const auto& cs = paddle.components();
+      const Real repeat = cs.size() >= 2 ? 1.0 / (cs[1].frequency - cs[0].frequency)
+                                         : (cs.empty() ? 0.0 : 1.0 / cs[0].frequency);
+      const Real tp = spec.period;
+      const Real span = std::min(repeat, 200.0 * tp);
+      for (Real t = 0.0; t <= span; t += tp / 40.0) {
+        const Real x = paddle.target(spec.start_time + t).x;
+        travel.back = std::max(travel.back, -x);
+        travel.forward = std::max(travel.forward, x);
+      }
+      break;
+    }
+    case WaveType::File:
+      for (Real x : spec.file_displacement) {
+        travel.back = std::max(travel.back, -x);
+        travel.forward = std::max(travel.forward, x);
+      }
+      break;
+    case WaveType::None: break;
+  }
+  if (spec.absorption) {
+    const Real extra = std::max(travel.back, travel.forward) + 0.5 * paddle.stroke();
+    travel.back += extra;
+    travel.forward += extra;
+  }
+  return travel;
+}
+
+Real paddle_bed_y(const CaseSpec& spec) { return still_water_level(spec) - spec.waves.depth; }
+
+WallSpec paddle_wall(const CaseSpec& spec) {
+  WallSpec w;
+  if (spec.waves.type == WaveType::None) return w;
+  const Real top = spec.waves.paddle_top > 0.0 ? spec.waves.paddle_top : spec.domain.max[1];
+  w.points = {Vec2(spec.waves.paddle_x, top), Vec2(spec.waves.paddle_x, paddle_bed_y(spec))};
+  w.layers = spec.waves.paddle_layers;
+  return w;
+}
+
+}  // namespace overtop::solver

@@ -1,0 +1,103 @@
+#pragma once
+// Piston wavemaker: the paddle's target motion for regular waves (linear wavemaker theory, Biésel
+// transfer function, cosine ramp-up), solitary waves (Goring 1978), first-order JONSWAP waves and
+// a displacement time series; and active absorption, a linear correction of the paddle velocity
+// from the elevation measured in front of it. Simulation moves the paddle's particles with it
+// before each step, so the hook is the same for every scheme.
+#include <deque>
+#include <utility>
+#include <vector>
+
+#include "spec.h"
+#include "wave_spectrum.h"
+
+namespace overtop::solver {
+
+/// Wave number k (1/m) of linear waves of angular frequency ω (rad/s) in depth d (m):
+/// ω² = g k tanh(k d), solved by Newton from the Eckart (1952) estimate.
+Real wave_number(Real omega, Real depth, Real g);
+/// Linear-theory wavelength (m) of period T (s) in depth d (m).
+Real wavelength(Real period, Real depth, Real g);
+
+/// Piston transfer function H/S (wave height over full stroke) of linear wavemaker theory
+/// (Biésel & Suquet 1951; Dean & Dalrymple 1991, eq. 6.21): H/S = 2 (cosh 2kd − 1)/(sinh 2kd + 2kd).
+/// Tends to kd in shallow water and to 2 in deep water.
+Real piston_height_to_stroke(Real kd);
+
+/// The paddle face at one instant, relative to its rest position.
+struct PaddleMotion {
+  Real x = 0.0;  // displacement, m
+  Real u = 0.0;  // velocity, m/s
+  Real a = 0.0;  // acceleration, m/s²
+};
+
+/// How far the face moves from rest (both ≥ 0, m); the bed is laid under the whole range.
+struct PaddleTravel {
+  Real back = 0.0, forward = 0.0;
+};
+
+class PistonPaddle {
+ public:
+  PistonPaddle(const WaveSpec& spec, Real g);
+
+  /// The generating motion (no absorption) at time t (s).
+  PaddleMotion target(Real t) const;
+  /// Incident elevation (m) that the target motion sends past x = face + dx at time t.
+  Real target_elevation(Real t, Real dx) const;
+  /// Generating motion plus the absorption correction.
+  PaddleMotion motion(Real t) const;
+
+  /// Active absorption (Schäffer & Klopman 2000, shallow-water form, as DualSPHysics's AWAS):
+  /// the reflected part of the elevation measured dx in front of the face, η_m − η_target, is
+  /// cancelled by a velocity correction ΔU = −sqrt(g/d)(η_m − η_target), applied when that part
+  /// reaches the face. η_m is low-pass filtered (time constant period/20) so that SPH noise does
+  /// not shake the paddle, and the correction stroke leaks back to zero over
+  /// absorption_drift_time, so the paddle does not drift.
+  /// Call once per step with that step's dt (s).
+  void absorb(Real t, Real dt, Real eta_measured, Real dx);
+
+  /// Time scale of the motion (s): T, Tp, the solitary wave's duration, or the file's length.
+  Real period() const { return period_; }
+  /// Full stroke S (m) of the target (regular: the steady stroke; solitary: Goring's 2H/(κd)).
+  Real stroke() const { return stroke_; }
+  const std::vector<WaveComponent>& components() const { return components_; }
+
+ private:
+  PaddleMotion regular(Real t) const;
+  PaddleMotion solitary(Real t) const;
+  PaddleMotion jonswap(Real t) const;
+  PaddleMotion from_file(Real t) const;
+  Real ramp(Real t, Real& dr, Real& ddr) const;
+
+  WaveSpec spec_;
+  Real g_;
+  Real period_ = 0.0;
+  Real stroke_ = 0.0;
+  Real omega_ = 0.0, k_ = 0.0;                // regular
+  Real kappa_ = 0.0, c_ = 0.0, t0_ = 0.0;     // solitary (Goring)
+  std::vector<WaveComponent> components_;     // JONSWAP
+  std::vector<Real> component_k_, component_stroke_;
+  Real ramp_time_ = 0.0;
+  // Absorption state.
+  Real eta_filtered_ = 0.0;
+  Real correction_x_ = 0.0, correction_u_ = 0.0, correction_a_ = 0.0;
+  bool filter_started_ = false;
+  std::deque<std::pair<Real, Real>> history_;  // (t, reflected elevation) for the delay
+};
+
+/// Where absorption measures the elevation, in front of the face (m): half a depth, as
+/// DualSPHysics's AWAS gauge, and at least one kernel support, so that the paddle's own
+/// particles above the water do not enter the gauge's kernel sum.
+Real absorption_gauge_offset(Real depth, Real support);
+
+/// Travel range of the face for a spec (with absorption, twice the target's, since a fully
+/// reflected wave asks the paddle for as much again).
+PaddleTravel paddle_travel(const WaveSpec& spec, Real g);
+
+/// The paddle drawn as a wall polyline (top → bottom, so its layers lie behind the face, on −x)
+/// at rest, for geometry checks and drawing. Empty when the case has no paddle.
+WallSpec paddle_wall(const CaseSpec& spec);
+/// Bed level under the paddle: still level − depth (m).
+Real paddle_bed_y(const CaseSpec& spec);
+
+}  // namespace overtop::solver
