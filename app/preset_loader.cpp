@@ -194,6 +194,9 @@ void read_solver(JsonObject root, solver::SolverSpec& s) {
   s.ppe.preconditioner = ppe.choice("preconditioner", s.ppe.preconditioner,
                                     {{"incomplete_lut", PpePreconditioner::IncompleteLut},
                                      {"diagonal", PpePreconditioner::Diagonal}});
+  s.ppe.free_surface = ppe.choice("free_surface", s.ppe.free_surface,
+                                  {{"extrapolated", FreeSurfacePressure::Extrapolated},
+                                   {"particle", FreeSurfacePressure::AtParticle}});
   JsonObject shifting = obj.object("shifting");
   s.shifting.enabled = shifting.boolean("enabled", s.shifting.enabled);
   s.shifting.coefficient = shifting.number("coefficient", s.shifting.coefficient);

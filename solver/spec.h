@@ -33,6 +33,7 @@ enum class IntegratorKind { Symplectic, Verlet };
 enum class ViscosityModel { LaminarSps, Artificial };
 enum class PpeSource { DivergenceFree, DensityInvariant, Mixed };
 enum class PpePreconditioner { IncompleteLut, Diagonal };
+enum class FreeSurfacePressure { Extrapolated, AtParticle };
 enum class TurbulenceModel { Sps, None };
 enum class SurfaceCriterion { KernelSum, PositionDivergence };
 
@@ -47,7 +48,9 @@ struct PpeSpec {
   Real tolerance = 1e-6;
   int max_iterations = 1000;
   Real dirichlet_threshold = 0.88;  // λ below which ISPH imposes p = 0
-  PpePreconditioner preconditioner = PpePreconditioner::IncompleteLut;  // of BiCGSTAB
+  PpePreconditioner preconditioner = PpePreconditioner::Diagonal;  // of BiCGSTAB (measured: docs/performance.md)
+  // Where p = 0 holds: dr0/2 outside the surface particle (extrapolated) or at the particle.
+  FreeSurfacePressure free_surface = FreeSurfacePressure::Extrapolated;
 };
 
 struct ShiftingSpec {

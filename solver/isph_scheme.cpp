@@ -1,0 +1,268 @@
+#include "isph_scheme.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "artificial_viscosity.h"
+#include "particle_shifting.h"
+#include "time_step_control.h"
+#include "viscous_term.h"
+
+namespace overtop::solver {
+
+namespace {
+
+// ISPH has no equation of state, but the shared wall stage sets wall density from the wall
+// pressure through ctx.eos. A sound speed this large makes that ρ0 to 1e-9 at any coastal
+// pressure, so walls carry the same ρ0 as the fluid.
+constexpr Real kIncompressibleSoundSpeed = 1.0e5;  // m/s
+
+using Clock = std::chrono::steady_clock;
+
+Real seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<Real>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+IsphScheme::IsphScheme(const CaseSpec& spec, const State& initial)
+    : solver_(spec.solver),
+      ctx_(make_context(spec)),
+      viscosity_(make_viscosity_settings(spec)),
+      bounds_(grid_bounds(initial.particles, spec.domain.min, spec.domain.max, ctx_.kernel.support())),
+      c0_artificial_(resolved_sound_speed(spec)),
+      lambda_ref_(lattice_kernel_sum(ctx_.kernel, spec.dr0)),
+      poisson_solver_(spec.solver.ppe),
+      surface_condition_{spec.solver.ppe.free_surface == FreeSurfacePressure::Extrapolated, 0.5 * spec.dr0} {
+  ctx_.eos = EquationOfState(spec.solver.rho0, kIncompressibleSoundSpeed);
+}
+
+// The case builder lays fluid at the WCSPH hydrostatic density; ISPH keeps ρ = ρ0, so each
+// particle keeps its volume m/ρ (what the fluid-volume diagnostic adds up) and takes mass ρ0 V.
+void IsphScheme::make_incompressible(Particles& p) const {
+  const Real rho0 = ctx_.eos.rho0();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    p.mass[i] = rho0 * p.mass[i] / p.density[i];
+    p.density[i] = rho0;
+  }
+}
+
+StepReport IsphScheme::step(State& state) {
+  const auto t_step = Clock::now();
+  Particles& p = state.particles;
+  if (!incompressible_) {
+    make_incompressible(p);
+    incompressible_ = true;
+  }
+  sort_particles(p, grid_, bounds_);  // permutes p.pressure too: the warm start follows the sort
+  pressure_ = Eigen::Map<const Eigen::VectorXd>(p.pressure.data(), static_cast<Eigen::Index>(p.size()));
+  update_viscosity_fields(p, grid_, ctx_, viscosity_);
+  const Real dt = next_dt(p);
+  mark_free_surface(p);
+  predict_velocity(p, dt);
+  move_to_intermediate(p, dt);
+  const PoissonSolveReport solve = solve_pressure(p, dt);
+
+  StepReport report;
+  report.dt = dt;
+  report.iterations = solve.iterations;
+  report.residual = solve.residual;
+  report.solve_seconds = solve.seconds;
+  if (!solve.converged) {
+    restore_start_of_step(p);
+    std::ostringstream o;
+    o << "pressure Poisson solve did not converge at step " << state.step << ", t = " << state.time
+      << " s: relative residual " << solve.residual << " after " << solve.iterations
+      << " iterations (tolerance " << solver_.ppe.tolerance << ", max_iterations "
+      << solver_.ppe.max_iterations << ")";
+    report.status = StepStatus::SolverDiverged;
+    report.message = o.str();
+    return report;
+  }
+  correct_velocity(p, dt);
+  move_to_end_of_step(p, dt);
+  if (solver_.shifting.enabled && solver_.shifting.coefficient > 0.0) shift_particles(p, dt);
+
+  state.time += dt;
+  state.last_dt = dt;
+  ++state.step;
+  profile_.total += seconds_since(t_step);
+  ++profile_.steps;
+  return report;
+}
+
+// dt = min(C h/U_max, 0.25 sqrt(h/|g|), 0.125 h²/ν_max, dt_max): no sound speed, so U_max includes
+// the walls' own (paddle) speed, and the gravity condition bounds the first step of a tank at rest.
+Real IsphScheme::next_dt(const Particles& p) const {
+  FlowExtremes f;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (is_fluid(p.kind[i])) {
+      f.max_speed = std::max(f.max_speed, p.velocity[i].norm());
+      f.max_viscosity = std::max(f.max_viscosity, p.nu_effective[i]);
+    } else {
+      f.max_speed = std::max(f.max_speed, p.prescribed_velocity[i].norm());
+    }
+  }
+  const Real h = ctx_.kernel.h();
+  Real dt = stable_time_step(f, h, 0.0, solver_.cfl, solver_.dt_max);
+  const Real g = ctx_.gravity.norm();
+  if (g > 0.0) dt = std::min(dt, 0.25 * std::sqrt(h / g));
+  return dt;
+}
+
+// Free surface by the kernel sum at the start of the step (DESIGN §2: λ below 0.85–0.9), or by a
+// one-sided neighbourhood, |Σ_j V_j ∇_iW_ij| h above kOneSidedGradient: beside a wall that rises
+// above the water the wall particles lift the top row's λ to 0.84–0.88, so λ alone lets a corner
+// particle flip between surface and interior rows from step to step (≈ 0 in the bulk, 0.5–0.7 on
+// the top row of a lattice).
+void IsphScheme::mark_free_surface(const Particles& p) {
+  constexpr Real kOneSidedGradient = 0.25;
+  const Index n = static_cast<Index>(p.size());
+  const Real h = ctx_.kernel.h();
+  free_surface_.assign(p.size(), 0);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!is_fluid(p.kind[ui])) continue;
+    if (p.kernel_sum[ui] < solver_.ppe.dirichlet_threshold) {
+      free_surface_[ui] = 1;
+      continue;
+    }
+    Vec2 grad_c = Vec2::Zero();
+    for_each_neighbour(p, grid_, ctx_, i, [&](Index j, const Vec2& rij, Real r) {
+      const auto uj = static_cast<std::size_t>(j);
+      grad_c += p.mass[uj] / p.density[uj] * ctx_.kernel.gradient_factor(r) * rij;
+    });
+    free_surface_[ui] = grad_c.norm() * h > kOneSidedGradient;
+  }
+}
+
+// u* = u^n + dt (ν_E∇²u + g): the viscous term of WCSPH (Lo & Shao 2002, laminar + SPS + surface
+// viscosity, no-slip walls through their ghost velocity), or Monaghan's artificial viscosity.
+void IsphScheme::predict_velocity(Particles& p, Real dt) {
+  const Index n = static_cast<Index>(p.size());
+  const bool artificial = solver_.viscosity == ViscosityModel::Artificial;
+  const Real h = ctx_.kernel.h();
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!is_fluid(p.kind[ui])) {
+      p.acceleration[ui] = Vec2::Zero();
+      continue;
+    }
+    const Vec2 vi = p.velocity[ui];
+    const Real rhoi = p.density[ui];
+    const Real mui = rhoi * p.nu_effective[ui];
+    Vec2 acc = ctx_.gravity;
+    for_each_neighbour(p, grid_, ctx_, i, [&](Index j, const Vec2& rij, Real r) {
+      const auto uj = static_cast<std::size_t>(j);
+      const bool fluid_j = is_fluid(p.kind[uj]);
+      const Real F = ctx_.kernel.gradient_factor(r);
+      const Real rhoj = p.density[uj];
+      const Real r2 = r * r;
+      if (artificial) {
+        const Vec2 vj = fluid_j ? p.velocity[uj] : p.prescribed_velocity[uj];
+        acc += artificial_viscosity_acceleration(p.mass[uj], solver_.alpha, c0_artificial_, h,
+                                                 0.5 * (rhoi + rhoj), rij, r2, ctx_.eta2, vi - vj, rij * F);
+      } else {
+        const Vec2 vj = fluid_j ? p.velocity[uj] : p.wall_velocity[uj];
+        const Real muj = rhoj * (fluid_j ? p.nu_effective[uj] : p.nu_effective[ui]);
+        acc += viscous_acceleration(p.mass[uj], mui, rhoi, muj, rhoj, r2, ctx_.eta2, F, vi - vj);
+      }
+    });
+    p.acceleration[ui] = acc;
+  }
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!is_fluid(p.kind[ui])) continue;
+    p.position0[ui] = p.position[ui];
+    p.velocity0[ui] = p.velocity[ui];
+    p.velocity[ui] += dt * p.acceleration[ui];
+  }
+}
+
+// r* = r^n + dt u*: the Poisson equation is set up where the predicted flow would take the fluid.
+void IsphScheme::move_to_intermediate(Particles& p, Real dt) {
+  const Index n = static_cast<Index>(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (is_fluid(p.kind[ui])) p.position[ui] = p.position0[ui] + dt * p.velocity[ui];
+  }
+}
+
+PoissonSolveReport IsphScheme::solve_pressure(Particles& p, Real dt) {
+  const auto t0 = Clock::now();
+  compute_poisson_source(p, grid_, ctx_, solver_.ppe, dt, lambda_ref_, source_);
+  assemble_pressure_poisson(p, grid_, ctx_, free_surface_, surface_condition_, source_, system_);
+  profile_.assembly += seconds_since(t0);
+  const PoissonSolveReport report = poisson_solver_.solve(system_, pressure_);
+  profile_.solve += report.seconds;
+  if (report.converged)
+    for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = pressure_[static_cast<Eigen::Index>(i)];
+  return report;
+}
+
+// u^{n+1} = u* − dt ∇p/ρ with Lind et al.'s (2012) difference form ∇p_i = Σ_j V_j (p_j − p_i) ∇_iW_ij
+// over fluid and walls: it vanishes for uniform p even where the kernel is cut by the free surface
+// (the symmetric form would push surface particles by p_i Σ_j V_j ∇_iW_ij), at the price of exact
+// pairwise momentum conservation, which the projection does not have anyway.
+void IsphScheme::correct_velocity(Particles& p, Real dt) {
+  const Index n = static_cast<Index>(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!is_fluid(p.kind[ui])) continue;
+    const Real pi = p.pressure[ui];
+    Vec2 grad_p = Vec2::Zero();
+    Eigen::Matrix2d moment = Eigen::Matrix2d::Zero();  // Σ_j V_j (r_j − r_i) ⊗ ∇_iW_ij
+    for_each_neighbour(p, grid_, ctx_, i, [&](Index j, const Vec2& rij, Real r) {
+      const auto uj = static_cast<std::size_t>(j);
+      const Real vj = p.mass[uj] / p.density[uj];
+      const Vec2 grad_w = ctx_.kernel.gradient_factor(r) * rij;
+      grad_p += vj * (p.pressure[uj] - pi) * grad_w;
+      moment -= vj * rij * grad_w.transpose();
+    });
+    // Kernel-gradient correction (Bonet & Lok 1999): exact for a linear field, so the hydrostatic
+    // gradient holds up the surface row too, whose kernel the free surface cuts in half.
+    if (std::abs(moment.determinant()) > 0.1) grad_p = moment.transpose().inverse() * grad_p;
+    p.velocity[ui] -= dt / p.density[ui] * grad_p;
+  }
+}
+
+// r^{n+1} = r^n + dt (u^n + u^{n+1})/2 (Lind et al. 2012, step 5).
+void IsphScheme::move_to_end_of_step(Particles& p, Real dt) {
+  const Index n = static_cast<Index>(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (is_fluid(p.kind[ui]))
+      p.position[ui] = p.position0[ui] + 0.5 * dt * (p.velocity0[ui] + p.velocity[ui]);
+  }
+}
+
+void IsphScheme::shift_particles(Particles& p, Real dt) {
+  compute_particle_shift(p, grid_, ctx_, solver_.shifting.coefficient, dt, free_surface_, shift_);
+  const Index n = static_cast<Index>(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    p.position[ui] += shift_[ui];
+  }
+}
+
+// A failed solve leaves the state as the step found it, so the files written so far stay
+// consistent with the last good instant.
+void IsphScheme::restore_start_of_step(Particles& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!is_fluid(p.kind[i])) continue;
+    p.position[i] = p.position0[i];
+    p.velocity[i] = p.velocity0[i];
+  }
+}
+
+}  // namespace overtop::solver

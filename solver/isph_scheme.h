@@ -1,0 +1,65 @@
+#pragma once
+// Incompressible SPH by projection (Shao & Lo 2003; Lind et al. 2012): predict the velocity from
+// viscous and gravity forces, move, solve the pressure Poisson equation for the pressure that
+// makes the velocity divergence free, correct, move, shift. Same walls, viscosity fields, SPS and
+// surface viscosity as WCSPH; no equation of state (ρ = ρ0 throughout).
+#include <Eigen/Dense>
+
+#include "neighbor_grid.h"
+#include "particle_sort.h"
+#include "pressure_poisson.h"
+#include "scheme.h"
+#include "sph_context.h"
+#include "viscosity_fields.h"
+
+namespace overtop::solver {
+
+// Accumulated wall-clock seconds per stage since construction (for the benchmark; not physics).
+struct IsphProfile {
+  Real assembly = 0.0;  // Poisson source and matrix
+  Real solve = 0.0;     // BiCGSTAB, preconditioner included
+  Real total = 0.0;     // whole steps
+  std::int64_t steps = 0;
+};
+
+class IsphScheme final : public Scheme {
+ public:
+  IsphScheme(const CaseSpec& spec, const State& initial);
+  StepReport step(State& state) override;
+
+  const SphContext& context() const { return ctx_; }
+  const IsphProfile& profile() const { return profile_; }
+
+ private:
+  void make_incompressible(Particles& p) const;
+  Real next_dt(const Particles& p) const;
+  void mark_free_surface(const Particles& p);
+  void predict_velocity(Particles& p, Real dt);
+  void move_to_intermediate(Particles& p, Real dt);
+  PoissonSolveReport solve_pressure(Particles& p, Real dt);
+  void correct_velocity(Particles& p, Real dt);
+  void move_to_end_of_step(Particles& p, Real dt);
+  void shift_particles(Particles& p, Real dt);
+  void restore_start_of_step(Particles& p);
+
+  SolverSpec solver_;
+  SphContext ctx_;
+  ViscositySettings viscosity_;
+  NeighborGrid grid_;
+  GridBounds bounds_;
+  Real c0_artificial_;  // sound speed in Monaghan's artificial viscosity, when chosen
+  Real lambda_ref_;     // kernel sum of a full lattice, for the density-invariant source
+  PressurePoissonSolver poisson_solver_;
+  FreeSurfaceCondition surface_condition_;  // p = 0 dr0/2 outside the surface particle, by default
+  bool incompressible_ = false;
+
+  // Scratch, reused every step.
+  std::vector<char> free_surface_;
+  std::vector<Real> source_;
+  std::vector<Vec2> shift_;
+  PoissonSystem system_;
+  Eigen::VectorXd pressure_;
+  IsphProfile profile_;
+};
+
+}  // namespace overtop::solver
