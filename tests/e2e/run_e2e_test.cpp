@@ -85,6 +85,25 @@ TEST(RunE2E, WritesEveryFileOfTheRunFolder) {
   EXPECT_TRUE(fs::exists(dir / "out" / "dam_break-2" / "summary.json"));
 }
 
+// ParaView's readers: the VTP files of a real run load with VTK and hold the fields.
+TEST(RunE2E, VtkOutputLoadsWithVtkReaders) {
+  std::string python;
+  for (const char* candidate : {"/usr/bin/python3", "python3"})
+    if (std::system((std::string(candidate) + " -c 'import vtk' >/dev/null 2>&1").c_str()) == 0) {
+      python = candidate;
+      break;
+    }
+  if (python.empty()) GTEST_SKIP() << "no python3 with the vtk module (Debian: python3-vtk9)";
+  const fs::path dir = fresh_dir("e2e_vtk");
+  std::string out;
+  ASSERT_EQ(run_overtop(tiny_dam_break({"--out", "run", "--set", "output.vtk=true", "--set", "output.video=false"}), dir, &out), 0) << out;
+  const auto summary = read_json(dir / "run" / "summary.json");
+  const int particles = summary["particles"]["fluid"].get<int>() + summary["particles"]["wall"].get<int>();
+  const std::string cmd = python + " " + kSource + "/tests/e2e/vtk_e2e_check.py " + (dir / "run").string() +
+                          " " + std::to_string(particles) + " > " + (dir / "check.log").string() + " 2>&1";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "check.log");
+}
+
 TEST(RunE2E, OneAndTwoThreadsGiveByteIdenticalCsvs) {
   const fs::path dir = fresh_dir("e2e_threads");
   std::string out;
