@@ -159,9 +159,10 @@ render::RenderSpec shared_render_spec(const ComparePlan& plan) {
 }
 
 // How many members advance at the same time. Measured on the 2-core machine this was written
-// on (still water, 2 members, dr0 = 0.01, 1 s, 320x180 video): two members at once with one
-// OpenMP thread each beat one at a time with two threads each, because each member's loops are
-// too short to keep two OpenMP threads busy between barriers (numbers in the README).
+// on (still water, 2 members, dr0 = 0.01, 1 s, 320x180 video, machine shared and loaded): both
+// members at once with one OpenMP thread each took 88 s and 105 s, one at a time with two
+// threads each 132 s and 139 s — each member's loops are too short to keep two OpenMP threads
+// busy between barriers, while two members keep both cores busy with no barrier between them.
 int members_in_parallel(const CompareOptions& options, int threads, std::size_t members) {
   const int wanted = options.parallel > 0 ? options.parallel : threads;
   return std::clamp(wanted, 1, static_cast<int>(members));
