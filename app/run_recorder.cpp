@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/probes/wave_gauge.h"
 #include "solver/spec.h"
 
 namespace overtop::app {
@@ -34,6 +35,7 @@ RunRecorder::RunRecorder(const fs::path& run_dir, const solver::Simulation& sim)
   if (sim.paddle())
     paddle_csv_ = std::make_unique<CsvWriter>(
         run_dir / "paddle.csv", std::vector<std::string>{"t [s]", "displacement [m]", "eta_at_paddle [m]"});
+  if (sim.paddle()) breaking_ = std::make_unique<solver::BreakingDetector>(solver::still_water_level(spec));
   reflection_ = spec.reflection;
   wave_depth_ = reflection_.depth > 0.0 ? reflection_.depth : spec.waves.depth;
   wave_period_ = sim.paddle() ? sim.paddle()->period() : 0.0;
@@ -71,6 +73,7 @@ std::vector<solver::ProbeReading> RunRecorder::record(solver::Simulation& sim, c
     }
   }
   end_time_ = t;
+  if (breaking_) breaking_->observe(sim.state(), sim.context());
   if (paddle_csv_) paddle_csv_->row({t, sim.paddle_displacement(), sim.paddle_gauge_elevation()});
 
   const solver::FlowDiagnostics d = sim.diagnostics();
@@ -113,6 +116,20 @@ nlohmann::json RunRecorder::metrics() const {
   m["fluid_volume_change"] = initial_volume_ > 0.0 ? last_volume_ / initial_volume_ - 1.0 : 0.0;
   m["fluid_particles_initial"] = initial_particles_;
   m["fluid_particles_final"] = last_particles_;
+  if (breaking_) {
+    const solver::BreakingRecord& b = breaking_->record();
+    nlohmann::json j;
+    j["criterion"] = "crest particle u_x >= sqrt(g D), D the local water column";
+    j["detected"] = b.detected;
+    if (b.detected) {
+      j["t_s"] = b.t;
+      j["x_m"] = b.x;
+      j["depth_m"] = b.depth;
+      j["speed_m_per_s"] = b.speed;
+      j["celerity_m_per_s"] = b.celerity;
+    }
+    m["breaking"] = j;
+  }
   if (reflection_records_.size() == 3 && wave_period_ > 0.0) {
     // The longest whole number of wave periods in the window, so a regular wave falls on one bin.
     const double t0 = reflection_.from_t;

@@ -11,6 +11,7 @@
 #include "app/csv_writer.h"
 #include "solver/probes/noise_diagnostics.h"
 #include "solver/probes/reflection_analysis.h"
+#include "solver/probes/wave_breaking.h"
 #include "solver/simulation.h"
 
 namespace overtop::app {
@@ -47,6 +48,7 @@ class RunRecorder {
   std::vector<std::size_t> reflection_probes_;  // indices into the simulation's probes
   std::vector<solver::GaugeRecord> reflection_records_;
   solver::ReflectionAnalysisSpec reflection_;
+  std::unique_ptr<solver::BreakingDetector> breaking_;  // cases with a wavemaker
   double wave_depth_ = 0.0, wave_period_ = 0.0, gravity_ = 9.81, end_time_ = 0.0;
 };
 

@@ -23,10 +23,14 @@ Real surface_height_at(const Particles& p, const SphContext& ctx, Real x, Real f
   const Real support = ctx.kernel.support();
   std::vector<std::size_t> near;
   Real top = floor;
+  for (std::size_t j = 0; j < p.size(); ++j)
+    if (is_fluid(p.kind[j]) && std::abs(p.position[j][0] - x) < support) top = std::max(top, p.position[j][1]);
+  // Wall particles count only up to the local water top: the bed under a thin film must count
+  // (or a wet slope reads as dry), but a dry wall or the paddle standing above the water would
+  // hold λ above 0.5 beside it and read as water up to its top.
   for (std::size_t j = 0; j < p.size(); ++j) {
     if (std::abs(p.position[j][0] - x) >= support) continue;
-    near.push_back(j);
-    if (is_fluid(p.kind[j])) top = std::max(top, p.position[j][1]);
+    if (is_fluid(p.kind[j]) || p.position[j][1] <= top) near.push_back(j);
   }
   auto lambda = [&](Real y) {
     Real sum = 0.0;

@@ -2,7 +2,9 @@
 // Wave gauge: free-surface elevation at x from the kernel sum along a vertical line. λ(y) =
 // Σ_j V_j W(|(x, y) − r_j|) is ≈ 1 inside the water and falls to 0.5 half a spacing above the top
 // particle row, which is where the surface of the continuum lies; the gauge returns the highest
-// such crossing, so spray above the surface is not read as water.
+// such crossing, so spray above the surface is not read as water. Wall and paddle particles enter
+// the sum only up to the highest water particle near the line, so a gauge beside a wall or the
+// paddle does not read the dry wall above the water as water.
 #include "probe.h"
 
 namespace overtop::solver {
