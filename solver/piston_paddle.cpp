@@ -82,7 +82,8 @@ PistonPaddle::PistonPaddle(const WaveSpec& spec, Real g) : spec_(spec), g_(g) {
       stroke_ = hi - lo;
       break;
     }
-    case WaveType::None: break;
+    case WaveType::None:
+      break;
   }
   ramp_time_ = spec.ramp_time >= 0.0 ? spec.ramp_time : 2.0 * period_;
 }
@@ -171,7 +172,8 @@ PaddleMotion PistonPaddle::from_file(Real t) const {
   const Real p0 = xs[i], p1 = xs[i + 1], m0 = slope(i) * h, m1 = slope(i + 1) * h;
   const Real s2 = s * s, s3 = s2 * s;
   m.x = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 + (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
-  m.u = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * m1) / h;
+  m.u = ((6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 + (3 * s2 - 2 * s) * m1) /
+        h;
   m.a = ((12 * s - 6) * p0 + (6 * s - 4) * m0 + (-12 * s + 6) * p1 + (6 * s - 2) * m1) / (h * h);
   return m;
 }
@@ -180,11 +182,16 @@ PaddleMotion PistonPaddle::target(Real t) const {
   const Real local = t - spec_.start_time;
   if (local <= 0.0 && spec_.type != WaveType::File) return {};
   switch (spec_.type) {
-    case WaveType::Regular: return regular(local);
-    case WaveType::Solitary: return solitary(local);
-    case WaveType::Jonswap: return jonswap(local);
-    case WaveType::File: return from_file(local);
-    case WaveType::None: break;
+    case WaveType::Regular:
+      return regular(local);
+    case WaveType::Solitary:
+      return solitary(local);
+    case WaveType::Jonswap:
+      return jonswap(local);
+    case WaveType::File:
+      return from_file(local);
+    case WaveType::None:
+      break;
   }
   return {};
 }
@@ -204,12 +211,13 @@ Real PistonPaddle::target_elevation(Real t, Real dx) const {
     case WaveType::Jonswap: {
       Real eta = 0.0;
       for (std::size_t n = 0; n < components_.size(); ++n)
-        eta += components_[n].amplitude *
-               std::cos(2.0 * kPi * components_[n].frequency * local + components_[n].phase - component_k_[n] * dx);
+        eta += components_[n].amplitude * std::cos(2.0 * kPi * components_[n].frequency * local +
+                                                   components_[n].phase - component_k_[n] * dx);
       return ramp(local, dr, ddr) * eta;
     }
     case WaveType::File:
-    case WaveType::None: break;
+    case WaveType::None:
+      break;
   }
   return 0.0;
 }
@@ -262,8 +270,12 @@ PaddleTravel paddle_travel(const WaveSpec& spec, Real g) {
   if (spec.type == WaveType::None || !(spec.depth > 0.0) || !(g > 0.0)) return travel;
   const PistonPaddle paddle(spec, g);
   switch (spec.type) {
-    case WaveType::Regular: travel = {0.5 * paddle.stroke(), 0.5 * paddle.stroke()}; break;
-    case WaveType::Solitary: travel = {0.0, paddle.stroke()}; break;
+    case WaveType::Regular:
+      travel = {0.5 * paddle.stroke(), 0.5 * paddle.stroke()};
+      break;
+    case WaveType::Solitary:
+      travel = {0.0, paddle.stroke()};
+      break;
     case WaveType::Jonswap: {
       // The largest excursion over one repeat period 1/Δf of the synthesised signal.
       const auto& cs = paddle.components();
@@ -284,7 +296,8 @@ PaddleTravel paddle_travel(const WaveSpec& spec, Real g) {
         travel.forward = std::max(travel.forward, x);
       }
       break;
-    case WaveType::None: break;
+    case WaveType::None:
+      break;
   }
   if (spec.absorption) {
     const Real extra = std::max(travel.back, travel.forward) + 0.5 * paddle.stroke();

@@ -73,9 +73,9 @@ class PistonPaddle {
   Real g_;
   Real period_ = 0.0;
   Real stroke_ = 0.0;
-  Real omega_ = 0.0, k_ = 0.0;                // regular
-  Real kappa_ = 0.0, c_ = 0.0, t0_ = 0.0;     // solitary (Goring)
-  std::vector<WaveComponent> components_;     // JONSWAP
+  Real omega_ = 0.0, k_ = 0.0;             // regular
+  Real kappa_ = 0.0, c_ = 0.0, t0_ = 0.0;  // solitary (Goring)
+  std::vector<WaveComponent> components_;  // JONSWAP
   std::vector<Real> component_k_, component_stroke_;
   Real ramp_time_ = 0.0;
   // Absorption state.

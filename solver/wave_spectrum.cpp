@@ -14,8 +14,7 @@ Real jonswap_shape(Real f, Real fp, Real gamma) {
 }
 
 std::vector<WaveComponent> jonswap_components(Real hm0, Real tp, Real gamma, int components,
-                                              Real f_min_over_fp, Real f_max_over_fp,
-                                              std::uint64_t seed) {
+                                              Real f_min_over_fp, Real f_max_over_fp, std::uint64_t seed) {
   std::vector<WaveComponent> out;
   if (!(hm0 > 0.0 && tp > 0.0 && components > 0 && f_max_over_fp > f_min_over_fp)) return out;
   const Real fp = 1.0 / tp;

@@ -24,8 +24,7 @@ Real jonswap_shape(Real f, Real fp, Real gamma);
 /// uniform in [0, 2π) from a 64-bit Mersenne Twister seeded with `seed` (bits taken directly, so
 /// the phases are the same with every standard library). The signal repeats after 1/Δf.
 std::vector<WaveComponent> jonswap_components(Real hm0, Real tp, Real gamma, int components,
-                                              Real f_min_over_fp, Real f_max_over_fp,
-                                              std::uint64_t seed);
+                                              Real f_min_over_fp, Real f_max_over_fp, std::uint64_t seed);
 
 /// Spectral wave height and peak period of a record.
 struct SpectralEstimate {

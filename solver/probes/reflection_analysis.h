@@ -11,21 +11,21 @@
 namespace overtop::solver {
 
 struct GaugeRecord {
-  Real x = 0.0;          // m
-  std::vector<Real> t;   // s, ascending
-  std::vector<Real> eta; // m
+  Real x = 0.0;           // m
+  std::vector<Real> t;    // s, ascending
+  std::vector<Real> eta;  // m
 };
 
 struct ReflectionReport {
   bool ok = false;
-  Real incident_hm0 = 0.0;    // m, 4 √m0 of the incident spectrum
-  Real reflected_hm0 = 0.0;   // m
-  Real incident_height = 0.0; // m, height of the regular wave with the incident energy, 2 √(2 m0)
+  Real incident_hm0 = 0.0;     // m, 4 √m0 of the incident spectrum
+  Real reflected_hm0 = 0.0;    // m
+  Real incident_height = 0.0;  // m, height of the regular wave with the incident energy, 2 √(2 m0)
   Real reflected_height = 0.0;
-  Real reflection_coefficient = 0.0;  // √(m0_R / m0_I)
-  Real peak_period = 0.0;     // s, of the incident spectrum
+  Real reflection_coefficient = 0.0;          // √(m0_R / m0_I)
+  Real peak_period = 0.0;                     // s, of the incident spectrum
   Real window_start = 0.0, window_end = 0.0;  // s
-  int frequencies = 0;        // bins used
+  int frequencies = 0;                        // bins used
 };
 
 /// Mansard & Funke over the window [t0, t1] (records resampled on `samples` points) and the band

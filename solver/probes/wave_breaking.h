@@ -11,10 +11,10 @@ namespace overtop::solver {
 
 struct BreakingRecord {
   bool detected = false;
-  Real t = 0.0;      // s
-  Real x = 0.0;      // m, the crest particle's abscissa
-  Real depth = 0.0;  // m, still depth there (still level − bed under the column)
-  Real speed = 0.0;  // m/s, the particle's u_x
+  Real t = 0.0;         // s
+  Real x = 0.0;         // m, the crest particle's abscissa
+  Real depth = 0.0;     // m, still depth there (still level − bed under the column)
+  Real speed = 0.0;     // m/s, the particle's u_x
   Real celerity = 0.0;  // m/s, sqrt(g D)
 };
 

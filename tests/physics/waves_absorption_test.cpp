@@ -26,8 +26,8 @@ std::vector<overtop::solver::GaugeRecord> gauges(const std::filesystem::path& di
 }
 
 double incident(const std::vector<overtop::solver::GaugeRecord>& g, double t0, int periods) {
-  const auto r = overtop::solver::separate_incident_reflected(g, kDepth, kG, t0, t0 + periods * kT, 0.5 / kT,
-                                                               1.5 / kT);
+  const auto r =
+      overtop::solver::separate_incident_reflected(g, kDepth, kG, t0, t0 + periods * kT, 0.5 / kT, 1.5 / kT);
   EXPECT_TRUE(r.ok);
   return r.incident_height;
 }
@@ -48,8 +48,11 @@ double growth(const std::filesystem::path& dir) {
 }  // namespace
 
 TEST(WavesAbsorption, IncidentHeightDoesNotBuildUpWithAbsorption) {
-  const double on = growth(run_preset("wave_absorption.json", {"duration=7.0"}, "waves_absorption_on"));
-  const double off = growth(run_preset("wave_absorption.json", {"duration=7.0", "waves.absorption=false"}, "waves_absorption_off"));
+  const std::vector<std::string> ci{"duration=7.0", "reflection_analysis.from_t=5.4"};
+  std::vector<std::string> off_sets = ci;
+  off_sets.push_back("waves.absorption=false");
+  const double on = growth(run_preset("wave_absorption.json", ci, "waves_absorption_on"));
+  const double off = growth(run_preset("wave_absorption.json", off_sets, "waves_absorption_off"));
   std::printf("absorption: growth on %+.1f %%, off %+.1f %%\n", 100.0 * on, 100.0 * off);
   EXPECT_LE(on, 0.20);
   EXPECT_GT(off, on + 0.2);

@@ -50,8 +50,8 @@ TEST(WavesRegular, HeightAndWavelengthMatchLinearTheory) {
   for (const auto& [name, x] : {std::pair<std::string, double>{"g1", 0.25}, {"g3", 0.55}}) {
     const Table g = read_csv(dir / "probes" / (name + ".csv"));
     const double H = 2.0 * std::abs(harmonic(g, window_start(x), 2));
-    std::printf("regular waves: %s (x = %.2f m) height %.5f m, target %.5f m (%+.1f %%)\n", name.c_str(), x, H, kH,
-                100.0 * (H / kH - 1.0));
+    std::printf("regular waves: %s (x = %.2f m) height %.5f m, target %.5f m (%+.1f %%)\n", name.c_str(), x,
+                H, kH, 100.0 * (H / kH - 1.0));
     EXPECT_NEAR(H, kH, 0.10 * kH) << name;
   }
 

@@ -42,8 +42,10 @@ TEST(WavesSolitary, AmplitudeKeptAndCelerity) {
   const Crest a5 = crest(read_csv(dir / "probes" / "g5d.csv"));
   const Crest a10 = crest(read_csv(dir / "probes" / "g10d.csv"));
   const Crest a15 = crest(read_csv(dir / "probes" / "g15d.csv"));
-  std::printf("solitary: crest %.5f m at %.3f s (5 d), %.5f m at %.3f s (10 d), %.5f m at %.3f s (15 d); target 0.02 m\n",
-              a5.eta, a5.t, a10.eta, a10.t, a15.eta, a15.t);
+  std::printf(
+      "solitary: crest %.5f m at %.3f s (5 d), %.5f m at %.3f s (10 d), %.5f m at %.3f s (15 d); target 0.02 "
+      "m\n",
+      a5.eta, a5.t, a10.eta, a10.t, a15.eta, a15.t);
   const double loss = 1.0 - a15.eta / a5.eta;
   std::printf("solitary: amplitude loss 5 d -> 15 d %.2f %%\n", 100.0 * loss);
   EXPECT_LE(loss, 0.05);

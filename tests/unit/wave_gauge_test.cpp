@@ -1,10 +1,11 @@
 // Wave gauge and damping zone on hand-made particle sets: the gauge reads the still level (the
 // λ = 0.5 crossing half a spacing above the top row), also beside a dry wall standing above the
 // water; the damping zone leaves fluid before from_x alone and stops it at to_x.
+#include "solver/probes/wave_gauge.h"
+
 #include <gtest/gtest.h>
 
 #include "solver/damping_zone.h"
-#include "solver/probes/wave_gauge.h"
 #include "solver/sph_context.h"
 
 using namespace overtop::solver;
@@ -25,11 +26,14 @@ Particles tank() {
   Particles p;
   const Real m = 1000.0 * kDr0 * kDr0;
   for (int i = 0; i < 40; ++i)
-    for (int j = 0; j < 20; ++j) p.add(Vec2((i + 0.5) * kDr0, (j + 0.5) * kDr0), Vec2::Zero(), 1000.0, m, ParticleKind::Fluid);
+    for (int j = 0; j < 20; ++j)
+      p.add(Vec2((i + 0.5) * kDr0, (j + 0.5) * kDr0), Vec2::Zero(), 1000.0, m, ParticleKind::Fluid);
   for (int i = -3; i < 43; ++i)
-    for (int k = 0; k < 3; ++k) p.add(Vec2((i + 0.5) * kDr0, -(k + 0.5) * kDr0), Vec2::Zero(), 1000.0, m, ParticleKind::Wall);
+    for (int k = 0; k < 3; ++k)
+      p.add(Vec2((i + 0.5) * kDr0, -(k + 0.5) * kDr0), Vec2::Zero(), 1000.0, m, ParticleKind::Wall);
   for (int k = 0; k < 3; ++k)
-    for (int j = 0; j < 50; ++j) p.add(Vec2(0.4 + (k + 0.5) * kDr0, (j + 0.5) * kDr0), Vec2::Zero(), 1000.0, m, ParticleKind::Wall);
+    for (int j = 0; j < 50; ++j)
+      p.add(Vec2(0.4 + (k + 0.5) * kDr0, (j + 0.5) * kDr0), Vec2::Zero(), 1000.0, m, ParticleKind::Wall);
   return p;
 }
 

@@ -53,7 +53,8 @@ TEST(WavePaddle, BieselTransferFunctionLimits) {
   EXPECT_NEAR(piston_height_to_stroke(20.0), 2.0, 1e-9);   // deep: H/S = 2
   // The same function in its other common form, 4 sinh²(kd)/(sinh 2kd + 2kd).
   for (Real kd : {0.1, 0.8858, 2.0})
-    EXPECT_NEAR(piston_height_to_stroke(kd), 4 * std::pow(std::sinh(kd), 2) / (std::sinh(2 * kd) + 2 * kd), 1e-12);
+    EXPECT_NEAR(piston_height_to_stroke(kd), 4 * std::pow(std::sinh(kd), 2) / (std::sinh(2 * kd) + 2 * kd),
+                1e-12);
 }
 
 TEST(WavePaddle, RegularStrokeRampAndContinuity) {

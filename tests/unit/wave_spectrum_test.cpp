@@ -1,10 +1,10 @@
 // JONSWAP synthesis: the components reproduce the target Hm0 exactly, peak at fp, repeat after
 // 1/Δf, and the spectral estimate of a synthesised record returns Hm0 and Tp.
+#include "solver/wave_spectrum.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "solver/wave_spectrum.h"
 
 using namespace overtop::solver;
 

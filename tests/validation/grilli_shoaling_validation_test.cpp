@@ -27,7 +27,8 @@ Peak peak(const std::vector<double>& t, const std::vector<double>& eta) {
 
 // The digitised file leaves leading cells empty (see tests/data/README.md): read it by hand.
 std::map<std::string, std::pair<std::vector<double>, std::vector<double>>> read_digitised() {
-  std::ifstream f(std::string(OVERTOP_SOURCE_DIR) + "/tests/data/solitary_grilli1994_H0.2_gauges1-9_digitised_ptha.csv");
+  std::ifstream f(std::string(OVERTOP_SOURCE_DIR) +
+                  "/tests/data/solitary_grilli1994_H0.2_gauges1-9_digitised_ptha.csv");
   std::string line;
   std::getline(f, line);
   const std::vector<std::string> names{"g1", "g3", "g5", "g7", "g9"};
@@ -70,8 +71,8 @@ TEST(GrilliShoaling, GaugeMaximaAndArrivalAgainstDigitisedRecords) {
     const Peak m = model(g);
     const Peak d = peak(data.at(g).first, data.at(g).second);
     const double tol = (g == "g7" || g == "g9") ? 0.15 : 0.10;
-    std::printf("grilli %s: max eta/h0 model %.3f, data %.3f (%+.1f %%); peak at t' model %.2f, data %.2f\n", g.c_str(),
-                m.eta, d.eta, 100.0 * (m.eta / d.eta - 1.0), m.t + shift, d.t);
+    std::printf("grilli %s: max eta/h0 model %.3f, data %.3f (%+.1f %%); peak at t' model %.2f, data %.2f\n",
+                g.c_str(), m.eta, d.eta, 100.0 * (m.eta / d.eta - 1.0), m.t + shift, d.t);
     EXPECT_NEAR(m.eta, d.eta, tol * d.eta) << g;
     EXPECT_NEAR(m.t + shift, d.t, 0.5) << g;
   }
@@ -83,8 +84,11 @@ TEST(GrilliShoaling, BreakingWaveBreaksAndReportsWhere) {
   ASSERT_TRUE(summary["metrics"].contains("breaking")) << summary.dump(2);
   const auto& b = summary["metrics"]["breaking"];
   ASSERT_TRUE(b["detected"].get<bool>());
-  std::printf("grilli breaking H0/h0 = 0.45: breaks at x = %.3f m (x/h0 = %.2f from the toe), t = %.3f s, depth %.3f m\n",
-              b["x_m"].get<double>(), b["x_m"].get<double>() / kH0, b["t_s"].get<double>(), b["depth_m"].get<double>());
+  std::printf(
+      "grilli breaking H0/h0 = 0.45: breaks at x = %.3f m (x/h0 = %.2f from the toe), t = %.3f s, depth %.3f "
+      "m\n",
+      b["x_m"].get<double>(), b["x_m"].get<double>() / kH0, b["t_s"].get<double>(),
+      b["depth_m"].get<double>());
   // On the slope, before its cut end.
   EXPECT_GT(b["x_m"].get<double>(), 0.0);
   EXPECT_LT(b["x_m"].get<double>(), 11.6);

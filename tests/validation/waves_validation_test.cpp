@@ -65,7 +65,8 @@ TEST(WavesValidation, JonswapHm0AndTpAtAGauge) {
   const double repeat = 10.0 * tp;
   const double t0 = 2.0 * tp + 3.0;
   const auto est = overtop::solver::estimate_spectrum(g["t [s]"], g["eta [m]"], t0, repeat, 1024, 3.0 / tp);
-  std::printf("validation jonswap: Hm0 %.5f m (target %.5f), Tp %.3f s (target %.3f)\n", est.hm0, hm0, est.tp, tp);
+  std::printf("validation jonswap: Hm0 %.5f m (target %.5f), Tp %.3f s (target %.3f)\n", est.hm0, hm0, est.tp,
+              tp);
   EXPECT_NEAR(est.hm0, hm0, 0.10 * hm0);
   EXPECT_NEAR(est.tp, tp, 0.10 * tp);
 }
