@@ -132,7 +132,10 @@ nlohmann::json RunRecorder::metrics() const {
   }
   if (reflection_records_.size() == 3 && wave_period_ > 0.0) {
     // The longest whole number of wave periods in the window, so a regular wave falls on one bin.
-    const double t0 = reflection_.from_t;
+    // Records start at the first output instant at or past from_t.
+    double t0 = reflection_.from_t;
+    for (const solver::GaugeRecord& r : reflection_records_)
+      if (!r.t.empty()) t0 = std::max(t0, r.t.front());
     const double periods = std::floor((end_time_ - t0) / wave_period_);
     const double t1 = t0 + std::max(periods, 1.0) * wave_period_;
     const solver::ReflectionReport r = solver::separate_incident_reflected(
