@@ -1,5 +1,7 @@
 #include "wall_boundary.h"
 
+#include <algorithm>
+
 namespace overtop::solver {
 
 void extrapolate_wall_state(Particles& p, const NeighborGrid& grid, const SphContext& ctx) {
@@ -27,7 +29,10 @@ void extrapolate_wall_state(Particles& p, const NeighborGrid& grid, const SphCon
       continue;
     }
     const Vec2 g_rel = ctx.gravity - p.prescribed_acceleration[ui];
-    p.pressure[ui] = (p_sum + g_rel.dot(rho_r_sum)) / w_sum;
+    // Never below zero: a wall particle above the water line would otherwise get the hydrostatic
+    // term's suction (g·r_wf < 0) and pull the fluid up the wall, which makes water climb and
+    // stick to vertical walls and sets a still tank sloshing from its sides.
+    p.pressure[ui] = std::max(0.0, (p_sum + g_rel.dot(rho_r_sum)) / w_sum);
     p.density[ui] = ctx.eos.density(p.pressure[ui]);
     p.wall_velocity[ui] = 2.0 * uw - u_sum / w_sum;  // mirrors the fluid velocity: no slip
   }
