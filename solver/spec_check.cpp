@@ -488,15 +488,19 @@ class Checker {
           if (domain_ok && !inside_domain(probe.position))
             add(path + "/position", "a point inside the domain " + domain + " (m)", point(probe.position));
           break;
-        case ProbeType::WaveGauge:
         case ProbeType::OvertoppingGate:
+        case ProbeType::Runup:
+          // Not built yet (the overtopping issue): refuse rather than run without the probe.
+          add(path + "/type", "\"surge_front\", \"pressure\" or \"wave_gauge\" (\"overtopping_gate\" and \"runup\" are not built yet)",
+              probe.type == ProbeType::Runup ? "\"runup\"" : "\"overtopping_gate\"");
+          break;
+        case ProbeType::WaveGauge:
           if (domain_ok && !inside_domain(Vec2(probe.x, spec_.domain.min.y())))
             add(path + "/x",
                 "an x inside the domain [" + num(spec_.domain.min.x()) + ", " + num(spec_.domain.max.x()) +
                     "] (m)",
                 num(probe.x));
           break;
-        case ProbeType::Runup: break;
       }
       if (probe.type == ProbeType::SurgeFront && probe.direction != 1.0 && probe.direction != -1.0)
         add(path + "/direction", "1 (front runs to +x) or -1 (to -x)", num(probe.direction));

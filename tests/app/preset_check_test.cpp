@@ -48,6 +48,13 @@ TEST(PresetCheck, FluidOverlappingWall) {
             "(wall 0, segment 0)\n");
 }
 
+TEST(PresetCheck, ProbeTypesNotBuiltYetAreRefused) {
+  // A run must not silently go without a probe the preset asks for.
+  EXPECT_EQ(problems({{"probes", {{{"name", "q"}, {"type", "overtopping_gate"}, {"x", 0.3}}}}}),
+            "cases/x.json: /probes/0/type: expected \"surge_front\", \"pressure\" or \"wave_gauge\" "
+            "(\"overtopping_gate\" and \"runup\" are not built yet), found \"overtopping_gate\"\n");
+}
+
 TEST(PresetCheck, LatticePointsWithinHalfASpacingOfAWallAreLeftOut) {
   // Since the case builder drops lattice points closer than dr0/2 to a wall (issue 10: a fluid
   // polygon drawn along a slope), a box ending 2 mm past the left wall line is accepted; and a
