@@ -4,78 +4,31 @@
 // best shift ΔT ∈ [0, 0.4] mean ≤ 5 %, max ≤ 10 %. Issue 9: with c0 = 10 sqrt(2 g H) (the default)
 // and CFL 0.2 in both schemes, ISPH's mean dt at least 3× WCSPH's over the same duration.
 // CI size dr0 = a/30.
-#include <cmath>
-
-#include "tests/support/run_support.h"
+#include "tests/support/dam_break_front.h"
 
 using namespace overtop::test;
 
 namespace {
 
-constexpr double kA = 0.146;
-const double kTimeScale = std::sqrt(2.0 * 9.81 / kA);
-const std::string kDr0 = "dr0=" + std::to_string(kA / 30.0);
-
-struct Front {
-  std::vector<double> T, Z;
-};
+const std::string kDr0 = "dr0=" + std::to_string(kColumnWidth / 30.0);
 
 Front run_front(const std::string& folder, bool surface_viscosity) {
-  const auto dir = run_preset("dam_break.json",
-                              {"solver.scheme=isph", kDr0, "duration=" + std::to_string(3.05 / kTimeScale),
-                               "output.fps=40", "output.playback=0.1",
-                               std::string("surface_viscosity.enabled=") + (surface_viscosity ? "true" : "false")},
-                              folder);
-  Front f;
-  if (dir.empty() || !std::filesystem::exists(dir / "probes" / "front.csv")) return f;
-  const Table t = read_csv(dir / "probes" / "front.csv");
-  for (std::size_t i = 0; i < t.rows(); ++i) {
-    f.T.push_back(t["t [s]"][i] * kTimeScale);
-    f.Z.push_back(t["front_x [m]"][i] / kA);
-  }
-  return f;
-}
-
-struct Errors {
-  double mean = 0.0, max = 0.0;
-};
-
-Errors errors(const Front& sim, const Table& exp, double shift) {
-  Errors e;
-  int n = 0;
-  const auto& T = exp["T_t_sqrt_2g_over_a [-]"];
-  const auto& Z = exp["Z_over_a [-]"];
-  for (std::size_t i = 0; i < T.size(); ++i) {
-    if (T[i] < 0.5 || T[i] > 3.0) continue;
-    const double z = interpolate(sim.T, sim.Z, T[i] - shift);
-    const double rel = std::abs(z - Z[i]) / Z[i];
-    e.mean += rel;
-    e.max = std::max(e.max, rel);
-    ++n;
-  }
-  e.mean /= n;
-  return e;
+  return read_front(run_preset("dam_break.json",
+                               {"solver.scheme=isph", kDr0, "duration=" + std::to_string(3.05 / kFrontTimeScale),
+                                "output.fps=40", "output.playback=0.1",
+                                std::string("surface_viscosity.enabled=") + (surface_viscosity ? "true" : "false")},
+                               folder));
 }
 
 void check_front(const std::string& folder, bool surface_viscosity) {
-  const Table exp = read_csv(std::filesystem::path(OVERTOP_REFERENCE_DIR) / "dambreak_front_MM1952_n2-2_table_lethe.csv");
   const Front f = run_front(folder, surface_viscosity);
   ASSERT_FALSE(f.T.empty());
-  const Errors raw = errors(f, exp, 0.0);
-  Errors best = raw;
-  double best_shift = 0.0;
-  for (double s = 0.0; s <= 0.4 + 1e-9; s += 0.01) {
-    const Errors e = errors(f, exp, s);
-    if (e.mean < best.mean) {
-      best = e;
-      best_shift = s;
-    }
-  }
+  const FrontComparison c = compare_front(f, martin_moyce());
   std::printf("ISPH dam break (SV %s): raw mean %.3f, max %.3f; shift %.2f: mean %.3f, max %.3f\n",
-              surface_viscosity ? "on" : "off", raw.mean, raw.max, best_shift, best.mean, best.max);
-  EXPECT_LE(raw.mean, 0.20);
-  EXPECT_LE(best.mean, 0.05);
-  EXPECT_LE(best.max, 0.10);
+              surface_viscosity ? "on" : "off", c.raw.mean, c.raw.max, c.shift, c.best.mean, c.best.max);
+  EXPECT_LE(c.raw.mean, 0.20);
+  EXPECT_LE(c.best.mean, 0.05);
+  EXPECT_LE(c.best.max, 0.10);
 }
 
 }  // namespace
