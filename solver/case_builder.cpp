@@ -14,21 +14,6 @@ int default_wall_layers(const CaseSpec& spec) {
   return static_cast<int>(std::ceil(2.0 * spec.solver.h_over_dr0 - 1e-9));
 }
 
-namespace {
-
-// Initial free surface of a sloshing test: η(x) = A cos(k (x − x0)).
-Real initial_elevation(const CaseSpec& spec, Real x) {
-  if (spec.initial_wave_amplitude == 0.0 || spec.initial_wave_length <= 0.0) return 0.0;
-  const Real k = 2.0 * kPi / spec.initial_wave_length;
-  return spec.initial_wave_amplitude * std::cos(k * (x - spec.initial_wave_x0));
-}
-
-// A wall segment with its particle band, for trimming the fluid lattice.
-struct WallBand {
-  Vec2 a, t, n;  // start, unit tangent, unit normal towards the particle side
-  Real length, thickness;
-};
-
 std::vector<WallBand> wall_bands(const std::vector<WallSpec>& walls, const CaseSpec& spec) {
   std::vector<WallBand> bands;
   for (const WallSpec& w : walls) {
@@ -42,6 +27,15 @@ std::vector<WallBand> wall_bands(const std::vector<WallSpec>& walls, const CaseS
     }
   }
   return bands;
+}
+
+namespace {
+
+// Initial free surface of a sloshing test: η(x) = A cos(k (x − x0)).
+Real initial_elevation(const CaseSpec& spec, Real x) {
+  if (spec.initial_wave_amplitude == 0.0 || spec.initial_wave_length <= 0.0) return 0.0;
+  const Real k = 2.0 * kPi / spec.initial_wave_length;
+  return spec.initial_wave_amplitude * std::cos(k * (x - spec.initial_wave_x0));
 }
 
 // A lattice point stays unless it lies closer than dr0/2 to a wall line or on a wall's particle

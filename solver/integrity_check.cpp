@@ -9,18 +9,9 @@ namespace overtop::solver {
 
 IntegrityCheck::IntegrityCheck(const CaseSpec& spec, Real first_dt)
     : domain_(spec.domain), open_(spec.open_sides), margin_(0.5 * spec.dr0), min_dt_(1e-4 * first_dt) {
-  for (const WallSpec& w : spec.walls) {
-    const int layers = w.layers > 0 ? w.layers : default_wall_layers(spec);
-    for (std::size_t s = 0; s + 1 < w.points.size(); ++s) {
-      const Vec2 a = w.points[s], b = w.points[s + 1];
-      const Real len = (b - a).norm();
-      if (len <= 0.0) continue;
-      const Vec2 t = (b - a) / len;
-      // A particle counts as inside only well past the wall line, so that fluid resting on
-      // it (at dr0/2) is never flagged.
-      segments_.push_back({a, Vec2(t[1], -t[0]), t, len, layers * spec.dr0});
-    }
-  }
+  // A particle counts as inside a wall only well past its line (see check()), so that fluid
+  // resting on it at dr0/2 is never flagged.
+  segments_ = wall_bands(spec.walls, spec);
 }
 
 namespace {
@@ -73,7 +64,7 @@ StepReport IntegrityCheck::check(State& state) const {
       leaving[i] = 1;
       continue;
     }
-    for (const Segment& s : segments_) {
+    for (const WallBand& s : segments_) {
       const Real depth = (x - s.a).dot(s.n);
       const Real along = (x - s.a).dot(s.t);
       if (depth > 0.5 * s.thickness && depth < s.thickness && along >= 0.0 && along <= s.length) {

@@ -3,6 +3,7 @@
 // counted through open sides, a failure through closed ones), dt collapsing.
 #include <vector>
 
+#include "case_builder.h"
 #include "spec.h"
 #include "state.h"
 #include "step_report.h"
@@ -16,11 +17,7 @@ class IntegrityCheck {
   StepReport check(State& state) const;
 
  private:
-  struct Segment {
-    Vec2 a, n, t;  // start, outward (wall-side) normal, unit tangent
-    Real length, thickness;
-  };
-  std::vector<Segment> segments_;
+  std::vector<WallBand> segments_;
   Box domain_;
   OpenSides open_;
   Real margin_;
