@@ -3,6 +3,7 @@
 // scratch folder, and read the CSVs it wrote.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -77,6 +78,18 @@ inline std::filesystem::path run_preset(const std::string& preset, std::vector<s
   const app::RunOutcome outcome = app::run_case(*loaded.preset, options);
   EXPECT_EQ(outcome.status, app::RunStatus::Completed) << outcome.message;
   return outcome.folder;
+}
+
+// Mean of a column over the rows with t [s] in [t0, t1]; NaN when there are none.
+inline double mean_over(const Table& t, const std::string& column, double t0, double t1) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < t.rows(); ++i)
+    if (t["t [s]"][i] >= t0 && t["t [s]"][i] <= t1) {
+      sum += t[column][i];
+      ++n;
+    }
+  return n ? sum / n : NAN;
 }
 
 // Linear interpolation of (xs, ys) at x; xs ascending.

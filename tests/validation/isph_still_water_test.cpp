@@ -15,17 +15,6 @@ namespace {
 // CI size: 30 particle rows deep (the preset's default is 60).
 const std::vector<std::string> kIsph{"solver.scheme=isph", "dr0=0.01", "duration=2.0"};
 
-double mean_over(const Table& t, const std::string& column, double t0, double t1) {
-  double sum = 0.0;
-  int n = 0;
-  for (std::size_t i = 0; i < t.rows(); ++i)
-    if (t["t [s]"][i] >= t0 && t["t [s]"][i] <= t1) {
-      sum += t[column][i];
-      ++n;
-    }
-  return n ? sum / n : NAN;
-}
-
 std::vector<std::string> with(std::vector<std::string> sets, const std::string& extra) {
   sets.push_back(extra);
   return sets;
