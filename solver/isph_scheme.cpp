@@ -14,6 +14,9 @@ namespace overtop::solver {
 
 namespace {
 
+// About seven neighbour loops per step: lists pay for themselves.
+constexpr NeighbourLists kLists = NeighbourLists::Build;
+
 // ISPH has no equation of state, but the shared wall stage sets wall density from the wall
 // pressure through ctx.eos. A sound speed this large makes that ρ0 to 1e-9 at any coastal
 // pressure, so walls carry the same ρ0 as the fluid.
@@ -50,6 +53,12 @@ void IsphScheme::make_incompressible(Particles& p) const {
   }
 }
 
+void IsphScheme::update_output_fields(State& state) {
+  if (!has_output_only_fields(viscosity_)) return;
+  sort_particles(state.particles, grid_, bounds_, kLists);
+  solver::update_output_fields(state.particles, grid_, ctx_, viscosity_);
+}
+
 StepReport IsphScheme::step(State& state) {
   const auto t_step = Clock::now();
   Particles& p = state.particles;
@@ -57,7 +66,7 @@ StepReport IsphScheme::step(State& state) {
     make_incompressible(p);
     incompressible_ = true;
   }
-  sort_particles(p, grid_, bounds_);  // permutes p.pressure too: the warm start follows the sort
+  sort_particles(p, grid_, bounds_, kLists);  // permutes p.pressure too: the warm start follows the sort
   pressure_ = Eigen::Map<const Eigen::VectorXd>(p.pressure.data(), static_cast<Eigen::Index>(p.size()));
   update_viscosity_fields(p, grid_, ctx_, viscosity_);
   const Real dt = next_dt(p);

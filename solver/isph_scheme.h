@@ -26,6 +26,7 @@ class IsphScheme final : public Scheme {
  public:
   IsphScheme(const CaseSpec& spec, const State& initial);
   StepReport step(State& state) override;
+  void update_output_fields(State& state) override;
 
   const SphContext& context() const { return ctx_; }
   const IsphProfile& profile() const { return profile_; }

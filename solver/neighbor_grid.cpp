@@ -4,6 +4,7 @@ namespace overtop::solver {
 
 std::vector<Index> NeighborGrid::build(const std::vector<Vec2>& positions, const Vec2& lo,
                                        const Vec2& hi, Real cell_size) {
+  has_lists_ = false;
   cell_ = cell_size;
   lo_ = lo;
   nx_ = std::max(1, static_cast<int>(std::ceil((hi[0] - lo[0]) / cell_)));
@@ -51,6 +52,7 @@ void NeighborGrid::build_lists(const std::vector<Vec2>& x, Real radius) {
       if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) list_[k++] = j;
     });
   }
+  has_lists_ = true;
 }
 
 }  // namespace overtop::solver

@@ -43,6 +43,8 @@ class NeighborGrid {
   // candidate order above. Built once per step with a radius a little larger than the support,
   // so the lists stay complete while particles move during the step.
   void build_lists(const std::vector<Vec2>& sorted_positions, Real radius);
+  // build() drops the lists; a scheme that does not build them walks the cells instead.
+  bool has_lists() const { return has_lists_; }
   template <class F>
   void for_each_listed(Index i, F&& f) const {
     const auto ui = static_cast<std::size_t>(i);
@@ -63,6 +65,7 @@ class NeighborGrid {
   // neighbours each stays far below 2^32, and the offsets are 4 of the bytes every particle costs.
   std::vector<std::uint32_t> list_start_;
   std::vector<Index> list_;
+  bool has_lists_ = false;
 };
 
 }  // namespace overtop::solver

@@ -13,10 +13,11 @@ GridBounds grid_bounds(const Particles& p, const Vec2& domain_min, const Vec2& d
   return b;
 }
 
-std::vector<Index> sort_particles(Particles& p, NeighborGrid& grid, const GridBounds& bounds) {
+std::vector<Index> sort_particles(Particles& p, NeighborGrid& grid, const GridBounds& bounds,
+                                  NeighbourLists lists) {
   std::vector<Index> order = grid.build(p.position, bounds.lo, bounds.hi, bounds.cell);
   p.permute(order);
-  grid.build_lists(p.position, bounds.cell);
+  if (lists == NeighbourLists::Build) grid.build_lists(p.position, bounds.cell);
   return order;
 }
 

@@ -13,8 +13,14 @@ struct GridBounds {
 // Bounds covering the domain and every wall particle, plus one cell.
 GridBounds grid_bounds(const Particles& p, const Vec2& domain_min, const Vec2& domain_max, Real support);
 
-// Also builds the grid's neighbour lists with radius bounds.cell.
+// Building the lists costs two passes over the 3×3 cells (count, fill); walking the cells costs
+// one per neighbour loop. WCSPH has one or two loops per evaluation and walks the cells; ISPH has
+// about seven and builds lists. Both visit the same neighbours in the same order.
+enum class NeighbourLists { Build, None };
+
+// With NeighbourLists::Build, also builds the grid's neighbour lists with radius bounds.cell.
 // Returns the permutation applied (new[i] = old[order[i]]), for warm starts that must follow.
-std::vector<Index> sort_particles(Particles& p, NeighborGrid& grid, const GridBounds& bounds);
+std::vector<Index> sort_particles(Particles& p, NeighborGrid& grid, const GridBounds& bounds,
+                                  NeighbourLists lists);
 
 }  // namespace overtop::solver

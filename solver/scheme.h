@@ -13,6 +13,9 @@ class Scheme {
   virtual ~Scheme() = default;
   // Advances state by one adaptive step; state.time and state.step move on.
   virtual StepReport step(State& state) = 0;
+  // Brings the output-only fields (update_output_fields) up to the current positions. It sorts
+  // the particles as the next step would, so the steps that follow are the same as without it.
+  virtual void update_output_fields(State& state) = 0;
 };
 
 std::unique_ptr<Scheme> make_scheme(const CaseSpec& spec, const State& initial);

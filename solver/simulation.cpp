@@ -67,11 +67,13 @@ StepReport Simulation::advance_to(Real t, const std::atomic<bool>* stop) {
   while (state_.time < t) {
     if (stop && stop->load(std::memory_order_relaxed)) {
       report.status = StepStatus::Stopped;
-      return report;
+      break;
     }
     report = step();
     if (!report.ok()) return report;
   }
+  // Outputs are read where advance_to stops; a failed state may hold NaN, so it is left as it is.
+  scheme_->update_output_fields(state_);
   return report;
 }
 

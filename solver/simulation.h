@@ -32,7 +32,9 @@ class Simulation {
   ~Simulation();
 
   // Steps until state().time >= t (the first step at or past t: dt is never clipped), or
-  // until `stop` is set, or a step fails. Returns the last step's report.
+  // until `stop` is set, or a step fails. Returns the last step's report. Unless a step failed,
+  // the output-only fields (kernel sum, vorticity, ...) are then up to date, whereas step() alone
+  // may leave them stale.
   StepReport advance_to(Real t, const std::atomic<bool>* stop = nullptr);
   StepReport step();
 

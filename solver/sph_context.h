@@ -24,18 +24,23 @@ inline SphContext make_context(const CaseSpec& spec) {
                     spec.gravity, spec.dr0, 0.01 * h * h, kernel.support() * kernel.support()};
 }
 
-// Calls f(j, r_ij, |r_ij|) for each particle j ≠ i inside the kernel support of i, from the
-// grid's lists (built this step).
+// Calls f(j, r_ij, |r_ij|) for each particle j ≠ i inside the kernel support of i: from the
+// grid's lists when this step built them, else from its cells. Both give the same j in the same
+// order (cells row by row, particles in index order), so the schemes' sums do not depend on it.
 template <class F>
 inline void for_each_neighbour(const Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                                Index i, F&& f) {
   const Vec2 xi = p.position[static_cast<std::size_t>(i)];
-  grid.for_each_listed(i, [&](Index j) {
+  auto visit = [&](Index j) {
     const Vec2 rij = xi - p.position[static_cast<std::size_t>(j)];
     const Real r2 = rij.squaredNorm();
-    if (r2 >= ctx.support2) return;
+    if (r2 >= ctx.support2 || j == i) return;
     f(j, rij, std::sqrt(r2));
-  });
+  };
+  if (grid.has_lists())
+    grid.for_each_listed(i, visit);
+  else
+    grid.for_each_candidate(xi, visit);
 }
 
 }  // namespace overtop::solver

@@ -13,15 +13,26 @@ ViscositySettings make_viscosity_settings(const CaseSpec& spec) {
   s.cs = spec.turbulence.model == TurbulenceModel::Sps ? spec.turbulence.cs : 0.0;
   s.nu_s = resolved_surface_viscosity(spec);
   s.surface = spec.surface_viscosity;
+  s.surface_each_step = spec.surface_viscosity.enabled || spec.solver.scheme == SchemeKind::Isph;
   return s;
 }
 
 void update_viscosity_fields(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                              const ViscositySettings& settings) {
   extrapolate_wall_state(p, grid, ctx);
-  compute_kernel_sum(p, grid, ctx);
-  compute_sps_turbulence(p, grid, ctx, settings.cs);
+  if (settings.surface_each_step) compute_kernel_sum(p, grid, ctx);
+  // Without SPS ν_T stays 0 from the initial state; the vorticity waits for an output.
+  if (settings.cs > 0.0) compute_sps_turbulence(p, grid, ctx, settings.cs);
   apply_surface_viscosity(p, settings.surface, settings.nu_s, settings.nu_water);
+}
+
+void update_output_fields(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
+                          const ViscositySettings& settings) {
+  if (!settings.surface_each_step) {
+    compute_kernel_sum(p, grid, ctx);
+    apply_surface_viscosity(p, settings.surface, settings.nu_s, settings.nu_water);
+  }
+  if (settings.cs <= 0.0) compute_sps_turbulence(p, grid, ctx, 0.0);
 }
 
 }  // namespace overtop::solver

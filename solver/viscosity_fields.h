@@ -10,11 +10,21 @@ struct ViscositySettings {
   Real cs;    // 0 when turbulence is off
   Real nu_s;  // 0 when surface viscosity is off
   SurfaceViscositySpec surface;
+  // Whether a step reads the free-surface fields (surface viscosity, ISPH's p = 0). When none
+  // does, the kernel sum is left to update_output_fields: it cost 13 % of a dam-break step.
+  bool surface_each_step;
 };
 
 ViscositySettings make_viscosity_settings(const CaseSpec& spec);
 
 void update_viscosity_fields(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                              const ViscositySettings& settings);
+
+// The fields only outputs read, for the state as it is now, when the steps skipped them: the
+// kernel sum, surface weight and neighbour count without a per-step surface, the vorticity
+// without SPS. The neighbour lists of the last step are still complete (they carry a margin).
+void update_output_fields(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
+                          const ViscositySettings& settings);
+inline bool has_output_only_fields(const ViscositySettings& s) { return !s.surface_each_step || s.cs <= 0.0; }
 
 }  // namespace overtop::solver

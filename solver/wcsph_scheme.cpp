@@ -9,6 +9,11 @@
 
 namespace overtop::solver {
 
+namespace {
+// One or two neighbour loops per evaluation: walking the cells is cheaper than building lists.
+constexpr NeighbourLists kLists = NeighbourLists::None;
+}  // namespace
+
 WcsphScheme::WcsphScheme(const CaseSpec& spec, const State& initial)
     : solver_(spec.solver),
       ctx_(make_context(spec)),
@@ -113,6 +118,12 @@ void WcsphScheme::compute_rates(Particles& p) {
   }
 }
 
+void WcsphScheme::update_output_fields(State& state) {
+  if (!has_output_only_fields(viscosity_)) return;
+  sort_particles(state.particles, grid_, bounds_, kLists);
+  solver::update_output_fields(state.particles, grid_, ctx_, viscosity_);
+}
+
 Real WcsphScheme::next_dt(const FlowExtremes& f) const {
   return stable_time_step(f, ctx_.kernel.h(), ctx_.eos.c0(), solver_.cfl, solver_.dt_max);
 }
@@ -131,7 +142,7 @@ StepReport WcsphScheme::step(State& state) {
 // mid-point, then the corrector. Two force evaluations per step.
 void WcsphScheme::symplectic_step(State& state) {
   Particles& p = state.particles;
-  sort_particles(p, grid_, bounds_);
+  sort_particles(p, grid_, bounds_, kLists);
   const Real dt = next_dt(evaluate(p));
   const Index n = static_cast<Index>(p.size());
   const Real half = 0.5 * dt;
@@ -165,7 +176,7 @@ void WcsphScheme::symplectic_step(State& state) {
 // with a plain Euler step every `verlet_euler_every` steps to keep the two sequences together.
 void WcsphScheme::verlet_step(State& state) {
   Particles& p = state.particles;
-  sort_particles(p, grid_, bounds_);
+  sort_particles(p, grid_, bounds_, kLists);
   const Real dt = next_dt(evaluate(p));
   const bool euler = state.step % std::max(1, solver_.verlet_euler_every) == 0;
   const Index n = static_cast<Index>(p.size());

@@ -15,6 +15,7 @@ class WcsphScheme final : public Scheme {
  public:
   WcsphScheme(const CaseSpec& spec, const State& initial);
   StepReport step(State& state) override;
+  void update_output_fields(State& state) override;
 
   const SphContext& context() const { return ctx_; }
 

@@ -42,7 +42,7 @@ Tank still_tank() {
     p.density[i] = 1000.0;
   }
   const GridBounds b = grid_bounds(p, t.spec.domain.min, t.spec.domain.max, t.ctx.kernel.support());
-  sort_particles(p, t.grid, b);
+  sort_particles(p, t.grid, b, NeighbourLists::Build);
   compute_kernel_sum(p, t.grid, t.ctx);
   return t;
 }

@@ -1,10 +1,13 @@
 // The cell-linked list finds exactly the pairs a brute-force search finds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
 #include "solver/neighbor_grid.h"
+#include "solver/particle_sort.h"
+#include "solver/sph_context.h"
 
 using namespace overtop::solver;
 
@@ -39,4 +42,44 @@ TEST(NeighborGrid, OrderIsStableForEqualCells) {
   NeighborGrid grid;
   const std::vector<Index> order = grid.build(x, Vec2(0, 0), Vec2(1, 1), 0.1);
   EXPECT_EQ(order, (std::vector<Index>{0, 2, 3, 1}));
+}
+
+// WCSPH walks the cells and ISPH the lists; the sums must not depend on which, so both give
+// the same neighbours in the same order, also after the particles moved within the step.
+TEST(NeighborGrid, CellWalkMatchesListsAfterSmallMoves) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<Real> u(0.0, 1.0);
+  Particles p;
+  for (int k = 0; k < 4000; ++k)  // about 40 neighbours each
+    p.add(Vec2(u(rng) * 0.5, u(rng) * 0.25), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+  const SphContext ctx{Kernel(KernelKind::WendlandC2, 0.01), EquationOfState(1000.0, 20.0),
+                       Vec2(0.0, -9.81), 0.007, 1e-6, 0.02 * 0.02};
+  const GridBounds bounds = grid_bounds(p, Vec2(0, 0), Vec2(0.5, 0.25), 0.02);
+  Particles walked = p;
+  NeighborGrid lists, cells;
+  sort_particles(p, lists, bounds, NeighbourLists::Build);
+  sort_particles(walked, cells, bounds, NeighbourLists::None);
+  ASSERT_TRUE(lists.has_lists());
+  ASSERT_FALSE(cells.has_lists());
+  // Moves of up to 4 % of the support, well inside the lists' 10 % margin.
+  std::uniform_real_distribution<Real> d(-0.0008, 0.0008);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.position[i] += Vec2(d(rng), d(rng));
+    walked.position[i] = p.position[i];
+  }
+  std::size_t pairs = 0;
+  for (Index i = 0; i < static_cast<Index>(p.size()); ++i) {
+    std::vector<Index> a, b, brute;
+    for_each_neighbour(p, lists, ctx, i, [&](Index j, const Vec2&, Real) { a.push_back(j); });
+    for_each_neighbour(walked, cells, ctx, i, [&](Index j, const Vec2&, Real) { b.push_back(j); });
+    for (Index j = 0; j < static_cast<Index>(p.size()); ++j)
+      if (j != i && (p.position[static_cast<std::size_t>(j)] - p.position[static_cast<std::size_t>(i)]).squaredNorm() <
+                        ctx.support2)
+        brute.push_back(j);
+    ASSERT_EQ(a, b) << "particle " << i;
+    std::sort(a.begin(), a.end());
+    ASSERT_EQ(a, brute) << "particle " << i;
+    pairs += a.size();
+  }
+  EXPECT_GT(pairs, 20 * p.size());  // the test sees real neighbourhoods
 }

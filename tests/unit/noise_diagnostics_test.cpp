@@ -34,7 +34,7 @@ Column hydrostatic_column() {
   c.ctx = make_context(c.spec);
   NeighborGrid grid;
   const GridBounds b = grid_bounds(c.state.particles, c.spec.domain.min, c.spec.domain.max, c.ctx.kernel.support());
-  sort_particles(c.state.particles, grid, b);
+  sort_particles(c.state.particles, grid, b, NeighbourLists::Build);
   compute_kernel_sum(c.state.particles, grid, c.ctx);
   apply_surface_viscosity(c.state.particles, SurfaceViscositySpec{}, 0.0, 1e-6);
   return c;
