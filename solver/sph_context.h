@@ -31,7 +31,8 @@ template <class F>
 inline void for_each_neighbour(const Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                                Index i, F&& f) {
   const Vec2 xi = p.position[static_cast<std::size_t>(i)];
-  auto visit = [&](Index j) {
+  // Inlined: a call per candidate cost as much as the pair terms.
+  auto visit = [&](Index j) __attribute__((always_inline)) {
     const Vec2 rij = xi - p.position[static_cast<std::size_t>(j)];
     const Real r2 = rij.squaredNorm();
     if (r2 >= ctx.support2 || j == i) return;
