@@ -2,7 +2,7 @@
 // DualSPHysics dam break (cases/dam_break_1m.json) at about 20 000 and 200 000 particles,
 // with its own settings (Verlet, artificial viscosity), with Verlet and laminar + SPS (the issue's
 // second DualSPHysics figure, 361 wall s per simulated s) and with Overtop's default, symplectic
-// with laminar + SPS.
+// with laminar + SPS; and with DualSPHysics's settings again at t = 0.3 s, where the flow has spread.
 // Thread count: OMP_NUM_THREADS (run once with 1 and once with 2).
 #include <benchmark/benchmark.h>
 
@@ -29,10 +29,13 @@ overtop::solver::CaseSpec dam_break_1m(double dr0, Settings settings) {
   return loaded.preset->spec;
 }
 
-void run_steps(benchmark::State& state, Settings settings) {
+// `from` s of simulated time first: the start-up (20 steps), or the splashing flow late in the run,
+// where the flow has spread over the tank and each particle has more neighbours.
+void run_steps(benchmark::State& state, Settings settings, double from = 0.0) {
   const double dr0 = static_cast<double>(state.range(0)) / 100000.0;
   overtop::solver::Simulation sim(dam_break_1m(dr0, settings));
-  for (int i = 0; i < 20; ++i) sim.step();  // past the start-up
+  for (int i = 0; i < 20; ++i) sim.step();
+  sim.advance_to(from);
   std::int64_t steps = 0;
   for (auto _ : state) {
     sim.step();
@@ -47,10 +50,13 @@ void run_steps(benchmark::State& state, Settings settings) {
 void BM_WcsphVerletArtificial(benchmark::State& state) { run_steps(state, Settings::VerletArtificial); }
 void BM_WcsphVerletLaminarSps(benchmark::State& state) { run_steps(state, Settings::VerletLaminarSps); }
 void BM_WcsphSymplecticLaminarSps(benchmark::State& state) { run_steps(state, Settings::SymplecticLaminarSps); }
+void BM_WcsphVerletArtificialAt0_3s(benchmark::State& state) { run_steps(state, Settings::VerletArtificial, 0.3); }
 
 // Argument: dr0 in units of 1e-5 m. 1000 → 0.01 m (≈ 23 000 particles), 316 → ≈ 210 000.
 BENCHMARK(BM_WcsphVerletArtificial)->Arg(1000)->Arg(316)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_WcsphVerletLaminarSps)->Arg(1000)->Arg(316)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 BENCHMARK(BM_WcsphSymplecticLaminarSps)->Arg(1000)->Arg(316)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+// 23 000 particles only: reaching 0.3 s takes about 10 000 steps.
+BENCHMARK(BM_WcsphVerletArtificialAt0_3s)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace
