@@ -124,17 +124,24 @@ State build_initial_state(const CaseSpec& spec) {
     auto [it, fresh] = column_top.try_emplace(column(x), x[1]);
     if (!fresh) it->second = std::max(it->second, x[1]);
   }
+  std::vector<std::vector<Vec2>> wall_points;
+  std::size_t count = fluid.size();
+  for (const WallSpec& wall : walls) {
+    const int layers = wall.layers > 0 ? wall.layers : default_wall_layers(spec);
+    wall_points.push_back(layer_wall(wall.points, layers, dr0));
+    count += wall_points.back().size();
+  }
+  // Added one by one, the arrays would grow by doubling and leave the heap a third larger than
+  // they are (peak RSS per particle is a target of the speed issue).
+  p.reserve(count);
+
   for (const Vec2& x : fluid) {
     const Real depth = column_top[column(x)] + 0.5 * dr0 - x[1];
     const Real rho = eos.density(rho0 * g * depth);
     p.add(x, Vec2::Zero(), rho, rho * dr0 * dr0, ParticleKind::Fluid);
   }
-
-  for (const WallSpec& wall : walls) {
-    const int layers = wall.layers > 0 ? wall.layers : default_wall_layers(spec);
-    for (const Vec2& x : layer_wall(wall.points, layers, dr0))
-      p.add(x, Vec2::Zero(), rho0, rho0 * dr0 * dr0, ParticleKind::Wall);
-  }
+  for (const std::vector<Vec2>& points : wall_points)
+    for (const Vec2& x : points) p.add(x, Vec2::Zero(), rho0, rho0 * dr0 * dr0, ParticleKind::Wall);
 
   if (!paddle.points.empty()) add_paddle(spec, paddle, p);
 

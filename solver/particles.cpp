@@ -1,5 +1,8 @@
 #include "particles.h"
 
+#include <algorithm>
+#include <cstddef>
+#include <new>
 #include <type_traits>
 
 namespace overtop::solver {
@@ -12,7 +15,7 @@ void for_each_field(Particles& p, F&& f) {
   f(p.position); f(p.velocity); f(p.density); f(p.mass); f(p.kind); f(p.id);
   f(p.pressure); f(p.wall_velocity); f(p.prescribed_velocity); f(p.prescribed_acceleration);
   f(p.kernel_sum); f(p.position_divergence); f(p.surface_weight);
-  f(p.nu_turbulent); f(p.nu_surface); f(p.nu_effective); f(p.vorticity);
+  f(p.nu_turbulent); f(p.nu_effective); f(p.vorticity);
   f(p.neighbour_count); f(p.acceleration); f(p.density_rate);
   f(p.position0); f(p.velocity0); f(p.density0);
 }
@@ -21,6 +24,10 @@ void for_each_field(Particles& p, F&& f) {
 
 void Particles::resize(std::size_t n) {
   for_each_field(*this, [n](auto& v) { v.resize(n); });
+}
+
+void Particles::reserve(std::size_t n) {
+  for_each_field(*this, [n](auto& v) { v.reserve(n); });
 }
 
 void Particles::add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind k) {
@@ -42,12 +49,17 @@ void Particles::add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind
 }
 
 void Particles::permute(const std::vector<Index>& order) {
+  // One scratch buffer for every field, as wide as the widest element: per-type buffers held
+  // 33 B per particle for good (peak RSS per particle is a target of the speed issue).
+  static thread_local std::vector<std::byte> scratch;
+  scratch.resize(order.size() * sizeof(Vec2));
   for_each_field(*this, [&order](auto& v) {
-    // One scratch buffer per element type, swapped with the field: no allocation per step.
-    static thread_local std::decay_t<decltype(v)> scratch;
-    scratch.resize(v.size());
-    for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = v[static_cast<std::size_t>(order[i])];
-    v.swap(scratch);
+    using T = typename std::decay_t<decltype(v)>::value_type;
+    static_assert(std::is_trivially_destructible_v<T> && sizeof(T) <= sizeof(Vec2) &&
+                  alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
+    T* gathered = reinterpret_cast<T*>(scratch.data());
+    for (std::size_t i = 0; i < order.size(); ++i) new (gathered + i) T(v[static_cast<std::size_t>(order[i])]);
+    std::copy(gathered, gathered + order.size(), v.begin());
   });
 }
 

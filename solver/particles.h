@@ -26,7 +26,6 @@ struct Particles {
   std::vector<Real> position_divergence; // ∇·r
   std::vector<Real> surface_weight;      // w_i ∈ [0, 1]
   std::vector<Real> nu_turbulent;        // ν_T
-  std::vector<Real> nu_surface;          // w_i ν_S
   std::vector<Real> nu_effective;        // ν_E
   std::vector<float> vorticity;          // output only (k_sps is derived from ν_T when drawn)
   std::vector<Index> neighbour_count;    // fluid + wall neighbours within the support
@@ -43,6 +42,7 @@ struct Particles {
   std::size_t size() const { return position.size(); }
   void add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind k);
   void resize(std::size_t n);
+  void reserve(std::size_t n);
   // Reorder every field: new[i] = old[order[i]].
   void permute(const std::vector<Index>& order);
   // Drop particles whose flag is set; keeps relative order.

@@ -125,7 +125,7 @@ void Simulation::fill_snapshot(Snapshot& out) const {
     f(Field::DensityError)[i] = static_cast<float>((p.density[i] - rho0) / rho0);
     f(Field::EffectiveViscosity)[i] = static_cast<float>(p.nu_effective[i]);
     f(Field::TurbulentViscosity)[i] = static_cast<float>(p.nu_turbulent[i]);
-    f(Field::SurfaceViscosity)[i] = static_cast<float>(p.nu_surface[i]);
+    f(Field::SurfaceViscosity)[i] = static_cast<float>(p.surface_weight[i] * nu_s_);
     f(Field::Ksps)[i] = static_cast<float>(sps_kinetic_energy(p.nu_turbulent[i], spec_.dr0));
     f(Field::SurfaceFlag)[i] = static_cast<float>(p.surface_weight[i]);
     f(Field::Vorticity)[i] = p.vorticity[i];

@@ -11,7 +11,6 @@ void apply_surface_viscosity(Particles& p, const SurfaceViscositySpec& spec, Rea
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) {
       p.surface_weight[ui] = 0.0;
-      p.nu_surface[ui] = 0.0;
       p.nu_effective[ui] = nu_w;
       continue;
     }
@@ -19,8 +18,7 @@ void apply_surface_viscosity(Particles& p, const SurfaceViscositySpec& spec, Rea
                        ? surface_weight_from_kernel_sum(p.kernel_sum[ui], spec.ramp_full, spec.ramp_none)
                        : (p.position_divergence[ui] < spec.divergence_threshold ? 1.0 : 0.0);
     p.surface_weight[ui] = w;
-    p.nu_surface[ui] = w * nu_s;
-    p.nu_effective[ui] = nu_w + p.nu_turbulent[ui] + p.nu_surface[ui];
+    p.nu_effective[ui] = nu_w + p.nu_turbulent[ui] + w * nu_s;
   }
 }
 

@@ -8,7 +8,7 @@
 
 namespace overtop::solver {
 
-// Sets surface_weight, nu_surface and nu_effective of every fluid particle from kernel_sum,
+// Sets surface_weight and nu_effective (with w_i ν_S) of every fluid particle from kernel_sum,
 // position_divergence and nu_turbulent. `nu_s` = 0 turns the extra term off but still flags the
 // surface (the weight is an output field either way).
 void apply_surface_viscosity(Particles& p, const SurfaceViscositySpec& spec, Real nu_s, Real nu_w);
