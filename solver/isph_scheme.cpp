@@ -7,8 +7,11 @@
 
 #include "artificial_viscosity.h"
 #include "particle_shifting.h"
+#include "piston_paddle.h"
+#include "structure.h"
 #include "time_step_control.h"
 #include "viscous_term.h"
+#include "wall_normal.h"
 
 namespace overtop::solver {
 
@@ -36,6 +39,10 @@ IsphScheme::IsphScheme(const CaseSpec& spec, const State& initial)
       lambda_ref_(lattice_kernel_sum(ctx_.kernel, spec.dr0)),
       poisson_solver_(spec.solver.ppe),
       surface_condition_{spec.solver.ppe.free_surface == FreeSurfacePressure::Extrapolated, 0.5 * spec.dr0} {
+  std::vector<WallSpec> walls = case_walls(spec);
+  const WallSpec paddle = paddle_wall(spec);
+  if (!paddle.points.empty()) walls.push_back(paddle);
+  wall_normal_by_id_ = wall_normals_by_id(initial.particles, walls);
   ctx_.eos = EquationOfState(spec.solver.rho0, kIncompressibleSoundSpeed);
 }
 
@@ -83,6 +90,7 @@ StepReport IsphScheme::step(State& state) {
     return report;
   }
   correct_velocity(p, dt);
+  record_acceleration(p, dt);
   move_to_end_of_step(p, dt);
   if (solver_.shifting.enabled && solver_.shifting.coefficient > 0.0) shift_particles(p, dt);
 
@@ -117,9 +125,14 @@ Real IsphScheme::next_dt(const Particles& p) const {
 // one-sided neighbourhood, |Σ_j V_j ∇_iW_ij| h above kOneSidedGradient: beside a wall that rises
 // above the water the wall particles lift the top row's λ to 0.84–0.88, so λ alone lets a corner
 // particle flip between surface and interior rows from step to step (≈ 0 in the bulk, 0.5–0.7 on
-// the top row of a lattice).
+// the top row of a lattice). The one-sided test only counts below λ = kOneSidedCeiling: in the
+// dam break's strained bulk near the bed (rows 2 dr0 apart along it, 0.6 dr0 across) it reads
+// 0.25–0.5 at λ = 0.98–1.05, and each such particle made p = 0 a hole in the bulk that halved the
+// pressure around it and drew its neighbours in (λ up to 1.8) and through the bed. Top rows, corner
+// ones included, measured λ ≤ 0.86.
 void IsphScheme::mark_free_surface(const Particles& p) {
   constexpr Real kOneSidedGradient = 0.25;
+  constexpr Real kOneSidedCeiling = 0.95;
   const Index n = static_cast<Index>(p.size());
   const Real h = ctx_.kernel.h();
   free_surface_.assign(p.size(), 0);
@@ -136,7 +149,7 @@ void IsphScheme::mark_free_surface(const Particles& p) {
       const auto uj = static_cast<std::size_t>(j);
       grad_c += p.mass[uj] / p.density[uj] * ctx_.kernel.gradient_factor(r) * rij;
     });
-    free_surface_[ui] = grad_c.norm() * h > kOneSidedGradient;
+    free_surface_[ui] = grad_c.norm() * h > kOneSidedGradient && p.kernel_sum[ui] < kOneSidedCeiling;
   }
 }
 
@@ -146,11 +159,12 @@ void IsphScheme::predict_velocity(Particles& p, Real dt) {
   const Index n = static_cast<Index>(p.size());
   const bool artificial = solver_.viscosity == ViscosityModel::Artificial;
   const Real h = ctx_.kernel.h();
+  force_acceleration_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) {
-      p.acceleration[ui] = Vec2::Zero();
+      force_acceleration_[ui] = Vec2::Zero();
       continue;
     }
     const Vec2 vi = p.velocity[ui];
@@ -173,7 +187,7 @@ void IsphScheme::predict_velocity(Particles& p, Real dt) {
         acc += viscous_acceleration(p.mass[uj], mui, rhoi, muj, rhoj, r2, ctx_.eta2, F, vi - vj);
       }
     });
-    p.acceleration[ui] = acc;
+    force_acceleration_[ui] = acc;
   }
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -181,7 +195,7 @@ void IsphScheme::predict_velocity(Particles& p, Real dt) {
     if (!is_fluid(p.kind[ui])) continue;
     p.position0[ui] = p.position[ui];
     p.velocity0[ui] = p.velocity[ui];
-    p.velocity[ui] += dt * p.acceleration[ui];
+    p.velocity[ui] += dt * force_acceleration_[ui];
   }
 }
 
@@ -198,7 +212,11 @@ void IsphScheme::move_to_intermediate(Particles& p, Real dt) {
 PoissonSolveReport IsphScheme::solve_pressure(Particles& p, Real dt) {
   const auto t0 = Clock::now();
   compute_poisson_source(p, grid_, ctx_, solver_.ppe, dt, lambda_ref_, source_);
-  assemble_pressure_poisson(p, grid_, ctx_, free_surface_, surface_condition_, source_, system_);
+  wall_condition_.normal.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    wall_condition_.normal[i] = wall_normal_by_id_[static_cast<std::size_t>(p.id[i])];
+  wall_condition_.dt = dt;
+  assemble_pressure_poisson(p, grid_, ctx_, free_surface_, surface_condition_, wall_condition_, source_, system_);
   profile_.assembly += seconds_since(t0);
   const PoissonSolveReport report = poisson_solver_.solve(system_, pressure_);
   profile_.solve += report.seconds;
@@ -231,6 +249,17 @@ void IsphScheme::correct_velocity(Particles& p, Real dt) {
     // gradient holds up the surface row too, whose kernel the free surface cuts in half.
     if (std::abs(moment.determinant()) > 0.1) grad_p = moment.transpose().inverse() * grad_p;
     p.velocity[ui] -= dt / p.density[ui] * grad_p;
+  }
+}
+
+// Du/Dt of the step just taken, (u^{n+1} − u^n)/dt in m/s², kept in p.acceleration (which the sort
+// permutes) for the next step's wall rows; predict_velocity keeps its forces in its own scratch.
+void IsphScheme::record_acceleration(Particles& p, Real dt) const {
+  const Index n = static_cast<Index>(p.size());
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    p.acceleration[ui] = is_fluid(p.kind[ui]) ? Vec2((p.velocity[ui] - p.velocity0[ui]) / dt) : Vec2::Zero();
   }
 }
 

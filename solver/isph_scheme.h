@@ -38,6 +38,7 @@ class IsphScheme final : public Scheme {
   void move_to_intermediate(Particles& p, Real dt);
   PoissonSolveReport solve_pressure(Particles& p, Real dt);
   void correct_velocity(Particles& p, Real dt);
+  void record_acceleration(Particles& p, Real dt) const;
   void move_to_end_of_step(Particles& p, Real dt);
   void shift_particles(Particles& p, Real dt);
   void restore_start_of_step(Particles& p);
@@ -57,7 +58,10 @@ class IsphScheme final : public Scheme {
   std::vector<char> free_surface_;
   std::vector<Real> source_;
   std::vector<Vec2> shift_;
+  std::vector<Vec2> force_acceleration_;  // viscous + gravity, m/s², of the predictor
   PoissonSystem system_;
+  std::vector<Vec2> wall_normal_by_id_;  // walls are rigid: computed once, looked up by id
+  WallCondition wall_condition_;
   Eigen::VectorXd pressure_;
   IsphProfile profile_;
 };

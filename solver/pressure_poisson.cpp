@@ -84,6 +84,7 @@ struct RowContext {
   const std::vector<char>& surface;
   const std::vector<Real>& source;
   const FreeSurfaceCondition& condition;
+  const WallCondition& walls;
   // Free-surface pressures are unknowns when extrapolated, known zeros otherwise.
   bool known_zero(std::size_t j) const {
     return !condition.extrapolated && is_fluid(p.kind[j]) && surface[j];
@@ -151,32 +152,43 @@ Real fluid_row(const RowContext& c, Index i, Emit& emit) {
   return -c.source[ui];
 }
 
-// p_w ΣW − Σ_f p_f W = (g − a_w)·Σ_f ρ_f r_wf W, divided by ΣW.
+// p_w ΣW − Σ_f p_f W = Σ_f ρ_f W (a_f·r_wf + k_f (r_wf·n)), divided by ΣW (see the header).
 template <class Emit>
 Real wall_row(const RowContext& c, Index i, Emit& emit) {
   const auto ui = static_cast<std::size_t>(i);
   const Particles& p = c.p;
   RowWriter<Emit> row{i, emit};
   Real w_sum = 0.0;
-  Vec2 rho_r_sum = Vec2::Zero();
-  for_each_neighbour(p, c.grid, c.ctx, i, [&](Index j, const Vec2& rij, Real r) {
-    const auto uj = static_cast<std::size_t>(j);
-    if (!is_fluid(p.kind[uj])) return;
-    const Real w = c.ctx.kernel.value(r);
-    w_sum += w;
-    rho_r_sum += p.density[uj] * rij * w;
+  for_each_neighbour(p, c.grid, c.ctx, i, [&](Index j, const Vec2&, Real r) {
+    if (is_fluid(p.kind[static_cast<std::size_t>(j)])) w_sum += c.ctx.kernel.value(r);
   });
   if (w_sum <= 0.0) {
     row.finish(1.0);
     return 0.0;
   }
-  for_each_neighbour(p, c.grid, c.ctx, i, [&](Index j, const Vec2&, Real r) {
+  const Vec2 n = c.walls.normal[ui];
+  const Real g_normal = (c.ctx.gravity - p.prescribed_acceleration[ui]).dot(n);  // m/s²
+  const Vec2 uw = p.prescribed_velocity[ui];
+  const Real dt = c.walls.dt;
+  Real rhs = 0.0;
+  for_each_neighbour(p, c.grid, c.ctx, i, [&](Index j, const Vec2& rij, Real r) {
     const auto uj = static_cast<std::size_t>(j);
-    if (is_fluid(p.kind[uj]) && !c.known_zero(uj)) row.off_diagonal(j, -c.ctx.kernel.value(r) / w_sum);
+    if (!is_fluid(p.kind[uj])) return;
+    const Real wj = c.ctx.kernel.value(r) / w_sum;
+    // ∇p/ρ between f and the wall: the wall's g − a_w along n, the fluid's own g − Du/Dt along it.
+    const Vec2 a_fluid = c.ctx.gravity - p.acceleration[uj];
+    const Vec2 a = g_normal * n + (a_fluid - a_fluid.dot(n) * n);
+    Real kinematic = 0.0;  // m/s², only for approaching free-surface fluid
+    if (c.surface[uj] && dt > 0.0) {
+      // u* − dt g = u^n + dt (viscous): the fluid's velocity before gravity, which g_normal has.
+      const Real approach = (p.velocity[uj] - dt * c.ctx.gravity - uw).dot(n);
+      kinematic = std::min(0.0, approach) / dt;
+    }
+    rhs += wj * p.density[uj] * (a.dot(rij) + kinematic * rij.dot(n));
+    if (!c.known_zero(uj)) row.off_diagonal(j, -wj);
   });
   row.finish(1.0);
-  const Vec2 g_rel = c.ctx.gravity - p.prescribed_acceleration[ui];
-  return g_rel.dot(rho_r_sum) / w_sum;
+  return rhs;
 }
 
 // Emits row i's entries (column, value) and returns its right-hand side. Used twice, once to
@@ -193,9 +205,10 @@ Real poisson_row(const RowContext& c, Index i, Emit&& emit) {
 
 void assemble_pressure_poisson(const Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                                const std::vector<char>& free_surface, const FreeSurfaceCondition& condition,
-                               const std::vector<Real>& source, PoissonSystem& system) {
+                               const WallCondition& walls, const std::vector<Real>& source,
+                               PoissonSystem& system) {
   const Index n = static_cast<Index>(p.size());
-  const RowContext rows{p, grid, ctx, free_surface, source, condition};
+  const RowContext rows{p, grid, ctx, free_surface, source, condition, walls};
   PoissonMatrix& a = system.matrix;
   a.resize(n, n);
   system.rhs.resize(n);

@@ -39,18 +39,35 @@ struct FreeSurfaceCondition {
   Real distance = 0.0;  // m
 };
 
+// What the wall rows need beyond the particles.
+struct WallCondition {
+  std::vector<Vec2> normal;  // per particle index: unit wall normal into the fluid (walls only)
+  Real dt = 0.0;             // s, this step's, for the kinematic part
+};
+
 // Fills the system row by row in particle order (rows in parallel, each written only by its own
 // thread into its own slice, so the matrix does not depend on the thread count):
 //  fluid on the free surface: p_i = 0, or p_i + d n·∇p_i = 0 when extrapolated (see .cpp);
 //  other fluid:              Σ_j a_ij (p_i − p_j) = −s_i, a_ij = −m_j 8/(ρ_i+ρ_j)² (r_ij·∇_iW_ij)/(r²+η²),
 //                            the viscous term's Lo & Shao form with p for u (units 1/s², a_ij > 0);
 //                            free-surface neighbours at p = 0 enter as known values;
-//  wall with fluid around:   p_w − Σ_f (W_wf/ΣW) p_f = (g − a_w)·Σ_f ρ_f r_wf W_wf / ΣW (Adami et al.
-//                            2012, eq. 27, normalised by ΣW) — not symmetric with the fluid rows;
+//  wall with fluid around:   p_w − Σ_f (W_wf/ΣW) p_f = Σ_f (W_wf/ΣW) ρ_f (a_f·r_wf + k_f r_wf·n), the
+//                            Adami et al. (2012, eq. 27) extrapolation normalised by ΣW — not
+//                            symmetric with the fluid rows. a_f, the ∇p/ρ it assumes, is the wall's
+//                            (g − a_w) along the normal n (the fluid must follow the wall) but the
+//                            fluid's own g − Du/Dt of the last step (p.acceleration) along the wall:
+//                            with (g − a_w) along the wall too, walls beside a falling column (dam
+//                            break, t = 3 ms) get p < 0 next to the p = 0 corner particle and suck it
+//                            through the side wall. k_f = min(0, (u*_f − dt g − u_w)·n)/dt for
+//                            free-surface fluid only, the projection's kinematic Neumann part
+//                            ρ (u − u_w)·n/dt: a surface particle has no Poisson row whose pressure
+//                            could stop it, so without it a thin surge runs through the bed
+//                            (interior fluid has its approach in the source already);
 //  wall without fluid:       p_w = 0.
 void assemble_pressure_poisson(const Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                                const std::vector<char>& free_surface, const FreeSurfaceCondition& condition,
-                               const std::vector<Real>& source, PoissonSystem& system);
+                               const WallCondition& walls, const std::vector<Real>& source,
+                               PoissonSystem& system);
 
 struct PoissonSolveReport {
   bool converged = false;

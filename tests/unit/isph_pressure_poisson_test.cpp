@@ -13,6 +13,7 @@
 #include "solver/kernel_sum.h"
 #include "solver/particle_sort.h"
 #include "solver/pressure_poisson.h"
+#include "solver/wall_normal.h"
 
 using namespace overtop::solver;
 
@@ -23,6 +24,7 @@ struct Tank {
   State state;
   SphContext ctx{make_context(CaseSpec{})};
   NeighborGrid grid;
+  WallCondition walls;
 };
 
 // A 0.4 m wide, 0.2 m deep tank of water at rest (walls on three sides), sorted and with λ set.
@@ -42,8 +44,11 @@ Tank still_tank() {
     p.density[i] = 1000.0;
   }
   const GridBounds b = grid_bounds(p, t.spec.domain.min, t.spec.domain.max, t.ctx.kernel.support());
+  const std::vector<Vec2> by_id = wall_normals_by_id(p, t.spec.walls);
   sort_particles(p, t.grid, b);
   compute_kernel_sum(p, t.grid, t.ctx);
+  for (std::size_t i = 0; i < p.size(); ++i) t.walls.normal.push_back(by_id[static_cast<std::size_t>(p.id[i])]);
+  t.walls.dt = 1e-3;
   return t;
 }
 
@@ -61,7 +66,7 @@ TEST(IsphPressurePoisson, LaplacianOfLinearFieldVanishesInTheBulk) {
   const std::vector<char> surface = surface_flags(p, 0.88);
   const std::vector<Real> source(p.size(), 0.0);
   PoissonSystem system;
-  assemble_pressure_poisson(p, t.grid, t.ctx, surface, FreeSurfaceCondition{}, source, system);
+  assemble_pressure_poisson(p, t.grid, t.ctx, surface, FreeSurfaceCondition{}, t.walls, source, system);
 
   Eigen::VectorXd field(static_cast<Eigen::Index>(p.size()));
   for (std::size_t i = 0; i < p.size(); ++i) field[static_cast<Eigen::Index>(i)] = 3.0e3 + 2.0e4 * p.position[i][1];
@@ -85,7 +90,7 @@ TEST(IsphPressurePoisson, MatrixIsNotSymmetricBecauseOfWallRows) {
   Tank t = still_tank();
   const Particles& p = t.state.particles;
   PoissonSystem system;
-  assemble_pressure_poisson(p, t.grid, t.ctx, surface_flags(p, 0.88), FreeSurfaceCondition{},
+  assemble_pressure_poisson(p, t.grid, t.ctx, surface_flags(p, 0.88), FreeSurfaceCondition{}, t.walls,
                             std::vector<Real>(p.size(), 0.0), system);
   const Eigen::SparseMatrix<double> a = system.matrix;
   const Eigen::SparseMatrix<double> at = a.transpose();
@@ -106,7 +111,7 @@ TEST(IsphPressurePoisson, HydrostaticTankSolvesToRhoGDepth) {
 
     PoissonSystem system;
     const FreeSurfaceCondition condition{extrapolated, 0.5 * t.spec.dr0};
-    assemble_pressure_poisson(p, t.grid, t.ctx, surface, condition, source, system);
+    assemble_pressure_poisson(p, t.grid, t.ctx, surface, condition, t.walls, source, system);
     PpeSpec ppe;
     ppe.tolerance = 1e-10;
     ppe.max_iterations = 5000;
@@ -123,5 +128,96 @@ TEST(IsphPressurePoisson, HydrostaticTankSolvesToRhoGDepth) {
       EXPECT_NEAR(pressure[static_cast<Eigen::Index>(i)], expected, 0.02 * 1000.0 * 9.81 * level)
           << (extrapolated ? "extrapolated" : "at particle") << " at (" << x[0] << ", " << x[1] << ")";
     }
+  }
+}
+
+namespace {
+
+// Wall particles of the first layer whose support holds fluid only on the fluid side of one wall:
+// the bed (y < 0) or the left wall (x < 0), away from corners and the surface.
+bool bed_particle(const Vec2& x) { return x[1] < 0.0 && x[1] > -0.01 && x[0] > 0.05 && x[0] < 0.35; }
+bool left_wall_particle(const Vec2& x) { return x[0] < 0.0 && x[0] > -0.01 && x[1] > 0.05 && x[1] < 0.15; }
+
+// Σ_f W (r_w − r_f) / Σ_f W over the fluid neighbours of wall particle i, m.
+Vec2 mean_offset_to_fluid(const Tank& t, Index i) {
+  const Particles& p = t.state.particles;
+  Real w_sum = 0.0;
+  Vec2 sum = Vec2::Zero();
+  for_each_neighbour(p, t.grid, t.ctx, i, [&](Index j, const Vec2& rij, Real r) {
+    if (!is_fluid(p.kind[static_cast<std::size_t>(j)])) return;
+    w_sum += t.ctx.kernel.value(r);
+    sum += t.ctx.kernel.value(r) * rij;
+  });
+  return sum / w_sum;
+}
+
+}  // namespace
+
+// Closed forms of the wall rows' right-hand side, to 1e-9 relative (exact up to round-off).
+TEST(IsphPressurePoisson, WallRowsAreHydrostaticAtRest) {
+  Tank t = still_tank();
+  const Particles& p = t.state.particles;
+  PoissonSystem system;
+  assemble_pressure_poisson(p, t.grid, t.ctx, surface_flags(p, 0.88), FreeSurfaceCondition{}, t.walls,
+                            std::vector<Real>(p.size(), 0.0), system);
+  int checked = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 x = p.position[i];
+    if (!bed_particle(x) && !left_wall_particle(x)) continue;
+    const Real expected = 1000.0 * t.ctx.gravity.dot(mean_offset_to_fluid(t, static_cast<Index>(i)));
+    EXPECT_NEAR(system.rhs[static_cast<Eigen::Index>(i)], expected, 1e-9 * 1000.0 * 9.81 * t.spec.dr0);
+    ++checked;
+  }
+  EXPECT_GT(checked, 30);
+}
+
+// A column in free fall (Du/Dt = g) has no pressure gradient along a side wall: the left wall's
+// rows carry no hydrostatic term, so they do not pull the fluid into the wall; the bed's keep ρ g.
+TEST(IsphPressurePoisson, SideWallTakesTheFluidsAccelerationAlongIt) {
+  Tank t = still_tank();
+  Particles& p = t.state.particles;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (is_fluid(p.kind[i])) p.acceleration[i] = t.ctx.gravity;
+  PoissonSystem system;
+  assemble_pressure_poisson(p, t.grid, t.ctx, surface_flags(p, 0.88), FreeSurfaceCondition{}, t.walls,
+                            std::vector<Real>(p.size(), 0.0), system);
+  int checked = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 x = p.position[i];
+    const auto k = static_cast<Eigen::Index>(i);
+    if (left_wall_particle(x)) {
+      EXPECT_NEAR(system.rhs[k], 0.0, 1e-9 * 1000.0 * 9.81 * t.spec.dr0);
+      ++checked;
+    } else if (bed_particle(x)) {
+      const Real expected = 1000.0 * t.ctx.gravity.dot(mean_offset_to_fluid(t, static_cast<Index>(i)));
+      EXPECT_NEAR(system.rhs[k], expected, 1e-9 * 1000.0 * 9.81 * t.spec.dr0);
+    }
+  }
+  EXPECT_GE(checked, 10);  // one layer, y from 0.05 to 0.15 m at dr0 = 0.01 m
+}
+
+// Free-surface fluid (no Poisson row of its own) falling on the bed at V: the bed's rows add
+// ρ (V/dt) per metre of depth to the hydrostatic ρ g, the projection's Neumann condition, so that
+// the correction can stop it; fluid that is not flagged gets nothing extra (its source has it).
+TEST(IsphPressurePoisson, BedPushesBackOnApproachingSurfaceFluid) {
+  Tank t = still_tank();
+  Particles& p = t.state.particles;
+  const Real V = 0.2, dt = t.walls.dt;  // m/s, s
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (is_fluid(p.kind[i])) p.velocity[i] = Vec2(0.0, -V) + dt * t.ctx.gravity;  // u* of the predictor
+  for (bool flagged : {true, false}) {
+    const std::vector<char> surface(p.size(), flagged ? 1 : 0);
+    PoissonSystem system;
+    assemble_pressure_poisson(p, t.grid, t.ctx, surface, FreeSurfaceCondition{false, 0.0}, t.walls,
+                              std::vector<Real>(p.size(), 0.0), system);
+    int checked = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!bed_particle(p.position[i])) continue;
+      const Real depth = -mean_offset_to_fluid(t, static_cast<Index>(i))[1];  // m, > 0
+      const Real expected = 1000.0 * (9.81 + (flagged ? V / dt : 0.0)) * depth;
+      EXPECT_NEAR(system.rhs[static_cast<Eigen::Index>(i)], expected, 1e-9 * expected);
+      ++checked;
+    }
+    EXPECT_GT(checked, 20);
   }
 }
