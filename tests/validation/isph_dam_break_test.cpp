@@ -1,5 +1,5 @@
-// ISPH dam break against Martin & Moyce (1952), n² = 2, with surface viscosity off and on, and
-// ISPH's time step against WCSPH's. Tolerances are the solver-core issue's (see
+// ISPH dam break against Martin & Moyce (1952), n² = 2, with surface viscosity off (on is in the
+// physics label: tests/physics/isph_dam_break_test.cpp), and ISPH's time step against WCSPH's. Tolerances are the solver-core issue's (see
 // dam_break_test.cpp), fixed before any result was seen: raw mean relative error ≤ 20 %; after the
 // best shift ΔT ∈ [0, 0.4] mean ≤ 5 %, max ≤ 10 %. Issue 9: with c0 = 10 sqrt(2 g H) (the default)
 // and CFL 0.2 in both schemes, ISPH's mean dt at least 3× WCSPH's over the same duration.
@@ -34,8 +34,6 @@ void check_front(const std::string& folder, bool surface_viscosity) {
 }  // namespace
 
 TEST(IsphDamBreak, FrontAgainstMartinMoyceSurfaceViscosityOff) { check_front("isph_dam_break_sv_off", false); }
-
-TEST(IsphDamBreak, FrontAgainstMartinMoyceSurfaceViscosityOn) { check_front("isph_dam_break_sv_on", true); }
 
 TEST(IsphDamBreak, TimeStepAtLeastThreeTimesWcsph) {
   // 0.15 s: the column's collapse and the surge's start, where both schemes' dt are set by the flow.

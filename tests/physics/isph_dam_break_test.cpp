@@ -1,0 +1,23 @@
+// ISPH dam break against Martin & Moyce (1952), n² = 2, surface viscosity on as the preset ships,
+// at the CI size dr0 = a/30 (the surface-viscosity-off run and the time-step check are in
+// tests/validation/isph_dam_break_test.cpp). Tolerances are the solver-core issue's (see
+// dam_break_test.cpp), fixed before any result was seen: raw mean relative error ≤ 20 %; after the
+// best shift ΔT ∈ [0, 0.4] mean ≤ 5 %, max ≤ 10 %.
+#include "tests/support/dam_break_front.h"
+
+using namespace overtop::test;
+
+TEST(IsphDamBreak, FrontAgainstMartinMoyceSurfaceViscosityOn) {
+  const Front f = read_front(run_preset("dam_break.json",
+                                        {"solver.scheme=isph", "dr0=" + std::to_string(kColumnWidth / 30.0),
+                                         "duration=" + std::to_string(3.05 / kFrontTimeScale), "output.fps=40",
+                                         "output.playback=0.1", "surface_viscosity.enabled=true"},
+                                        "isph_dam_break_sv_on"));
+  ASSERT_FALSE(f.T.empty());
+  const FrontComparison c = compare_front(f, martin_moyce());
+  std::printf("ISPH dam break (SV on): raw mean %.3f, max %.3f; shift %.2f: mean %.3f, max %.3f\n", c.raw.mean,
+              c.raw.max, c.shift, c.best.mean, c.best.max);
+  EXPECT_LE(c.raw.mean, 0.20);
+  EXPECT_LE(c.best.mean, 0.05);
+  EXPECT_LE(c.best.max, 0.10);
+}
