@@ -54,6 +54,7 @@ void IsphScheme::make_incompressible(Particles& p) const {
     if (!is_fluid(p.kind[i])) continue;
     p.mass[i] = rho0 * p.mass[i] / p.density[i];
     p.density[i] = rho0;
+    p.acceleration[i] = -ctx_.gravity;  // the built state is hydrostatic: −∇p/ρ = −g
   }
 }
 
@@ -90,7 +91,6 @@ StepReport IsphScheme::step(State& state) {
     return report;
   }
   correct_velocity(p, dt);
-  record_acceleration(p, dt);
   move_to_end_of_step(p, dt);
   if (solver_.shifting.enabled && solver_.shifting.coefficient > 0.0) shift_particles(p, dt);
 
@@ -121,36 +121,17 @@ Real IsphScheme::next_dt(const Particles& p) const {
   return dt;
 }
 
-// Free surface by the kernel sum at the start of the step (DESIGN §2: λ below 0.85–0.9), or by a
-// one-sided neighbourhood, |Σ_j V_j ∇_iW_ij| h above kOneSidedGradient: beside a wall that rises
-// above the water the wall particles lift the top row's λ to 0.84–0.88, so λ alone lets a corner
-// particle flip between surface and interior rows from step to step (≈ 0 in the bulk, 0.5–0.7 on
-// the top row of a lattice). The one-sided test only counts below λ = kOneSidedCeiling: in the
-// dam break's strained bulk near the bed (rows 2 dr0 apart along it, 0.6 dr0 across) it reads
-// 0.25–0.5 at λ = 0.98–1.05, and each such particle made p = 0 a hole in the bulk that halved the
-// pressure around it and drew its neighbours in (λ up to 1.8) and through the bed. Top rows, corner
-// ones included, measured λ ≤ 0.86.
+// Free surface by the kernel sum at the start of the step, λ below the preset's Dirichlet threshold
+// (DESIGN §2: 0.85–0.9). Not also by a one-sided neighbourhood |Σ_j V_j ∇_iW_ij| h > 0.25, as
+// before: in the dam break's strained bulk near the bed (rows 2 dr0 apart along it, 0.6 dr0
+// across) that test reads 0.25–0.5 at λ = 0.9–1.05, well inside the fluid, and each such particle
+// made p = 0 a hole that pulled its neighbours in and through the bed, or flipped in and out of
+// the set and set the pressure there oscillating from step to step by ±2 kPa; in still water it
+// flagged nothing λ did not (the runs were identical at dr0 = 0.01 and 0.005 m).
 void IsphScheme::mark_free_surface(const Particles& p) {
-  constexpr Real kOneSidedGradient = 0.25;
-  constexpr Real kOneSidedCeiling = 0.95;
-  const Index n = static_cast<Index>(p.size());
-  const Real h = ctx_.kernel.h();
   free_surface_.assign(p.size(), 0);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    if (!is_fluid(p.kind[ui])) continue;
-    if (p.kernel_sum[ui] < solver_.ppe.dirichlet_threshold) {
-      free_surface_[ui] = 1;
-      continue;
-    }
-    Vec2 grad_c = Vec2::Zero();
-    for_each_neighbour(p, grid_, ctx_, i, [&](Index j, const Vec2& rij, Real r) {
-      const auto uj = static_cast<std::size_t>(j);
-      grad_c += p.mass[uj] / p.density[uj] * ctx_.kernel.gradient_factor(r) * rij;
-    });
-    free_surface_[ui] = grad_c.norm() * h > kOneSidedGradient && p.kernel_sum[ui] < kOneSidedCeiling;
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    free_surface_[i] = is_fluid(p.kind[i]) && p.kernel_sum[i] < solver_.ppe.dirichlet_threshold;
 }
 
 // u* = u^n + dt (ν_E∇²u + g): the viscous term of WCSPH (Lo & Shao 2002, laminar + SPS + surface
@@ -248,18 +229,8 @@ void IsphScheme::correct_velocity(Particles& p, Real dt) {
     // Kernel-gradient correction (Bonet & Lok 1999): exact for a linear field, so the hydrostatic
     // gradient holds up the surface row too, whose kernel the free surface cuts in half.
     if (std::abs(moment.determinant()) > 0.1) grad_p = moment.transpose().inverse() * grad_p;
-    p.velocity[ui] -= dt / p.density[ui] * grad_p;
-  }
-}
-
-// Du/Dt of the step just taken, (u^{n+1} − u^n)/dt in m/s², kept in p.acceleration (which the sort
-// permutes) for the next step's wall rows; predict_velocity keeps its forces in its own scratch.
-void IsphScheme::record_acceleration(Particles& p, Real dt) const {
-  const Index n = static_cast<Index>(p.size());
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    p.acceleration[ui] = is_fluid(p.kind[ui]) ? Vec2((p.velocity[ui] - p.velocity0[ui]) / dt) : Vec2::Zero();
+    p.acceleration[ui] = -grad_p / p.density[ui];  // kept for the next step's Poisson rows
+    p.velocity[ui] += dt * p.acceleration[ui];
   }
 }
 

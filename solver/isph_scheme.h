@@ -38,7 +38,6 @@ class IsphScheme final : public Scheme {
   void move_to_intermediate(Particles& p, Real dt);
   PoissonSolveReport solve_pressure(Particles& p, Real dt);
   void correct_velocity(Particles& p, Real dt);
-  void record_acceleration(Particles& p, Real dt) const;
   void move_to_end_of_step(Particles& p, Real dt);
   void shift_particles(Particles& p, Real dt);
   void restore_start_of_step(Particles& p);

@@ -136,12 +136,14 @@ Real fluid_row(const RowContext& c, Index i, Emit& emit) {
   RowWriter<Emit> row{i, emit};
   const Real rhoi = p.density[ui];
   Real diagonal = 0.0;
-  for_each_neighbour(p, c.grid, c.ctx, i, [&](Index j, const Vec2&, Real r) {
+  Vec2 moment = Vec2::Zero();  // Σ_j a_ij r_ij, m²/kg: zero inside a full lattice
+  for_each_neighbour(p, c.grid, c.ctx, i, [&](Index j, const Vec2& rij, Real r) {
     const auto uj = static_cast<std::size_t>(j);
     const Real rho_sum = rhoi + p.density[uj];
     const Real r2 = r * r;
     const Real a = -p.mass[uj] * 8.0 / (rho_sum * rho_sum) * (r2 * c.ctx.kernel.gradient_factor(r)) / (r2 + c.ctx.eta2);
     diagonal += a;
+    moment += a * rij;
     if (!c.known_zero(uj)) row.off_diagonal(j, -a);
   });
   if (diagonal <= 0.0) {  // no neighbour at all (only below a very low Dirichlet threshold)
@@ -149,7 +151,9 @@ Real fluid_row(const RowContext& c, Index i, Emit& emit) {
     return 0.0;
   }
   row.finish(diagonal);
-  return -c.source[ui];
+  // Σ_j a_ij (p_i − p_j − ∇p_i·r_ij) = −s_i, with ∇p_i = −ρ_i p.acceleration_i of the last step.
+  const Vec2 grad_p = -rhoi * p.acceleration[ui];  // Pa/m
+  return -c.source[ui] + grad_p.dot(moment);
 }
 
 // p_w ΣW − Σ_f p_f W = Σ_f ρ_f W (a_f·r_wf + k_f (r_wf·n)), divided by ΣW (see the header).
@@ -175,8 +179,8 @@ Real wall_row(const RowContext& c, Index i, Emit& emit) {
     const auto uj = static_cast<std::size_t>(j);
     if (!is_fluid(p.kind[uj])) return;
     const Real wj = c.ctx.kernel.value(r) / w_sum;
-    // ∇p/ρ between f and the wall: the wall's g − a_w along n, the fluid's own g − Du/Dt along it.
-    const Vec2 a_fluid = c.ctx.gravity - p.acceleration[uj];
+    // ∇p/ρ between f and the wall: the wall's g − a_w along n, the fluid's own (last step's) along it.
+    const Vec2 a_fluid = -p.acceleration[uj];
     const Vec2 a = g_normal * n + (a_fluid - a_fluid.dot(n) * n);
     Real kinematic = 0.0;  // m/s², only for approaching free-surface fluid
     if (c.surface[uj] && dt > 0.0) {

@@ -45,17 +45,28 @@ struct WallCondition {
   Real dt = 0.0;             // s, this step's, for the kinematic part
 };
 
+// p.acceleration of fluid particles holds the last step's pressure acceleration −∇p/ρ (m/s²), set by
+// the ISPH correction step (−g in a hydrostatic start).
 // Fills the system row by row in particle order (rows in parallel, each written only by its own
 // thread into its own slice, so the matrix does not depend on the thread count):
 //  fluid on the free surface: p_i = 0, or p_i + d n·∇p_i = 0 when extrapolated (see .cpp);
-//  other fluid:              Σ_j a_ij (p_i − p_j) = −s_i, a_ij = −m_j 8/(ρ_i+ρ_j)² (r_ij·∇_iW_ij)/(r²+η²),
-//                            the viscous term's Lo & Shao form with p for u (units 1/s², a_ij > 0);
+//  other fluid:              Σ_j a_ij (p_i − p_j − ∇p_i·r_ij) = −s_i, a_ij = −m_j 8/(ρ_i+ρ_j)² (r_ij·∇_iW_ij)/(r²+η²),
+//                            the viscous term's Lo & Shao form with p for u (units 1/s², a_ij > 0),
+//                            with the first-order correction of corrected SPH Laplacians (e.g.
+//                            Fatehi & Manzari 2011) so that a linear field has none: ∇p_i is the
+//                            last step's (−ρ_i p.acceleration_i), so ∇p_i·Σ_j a_ij r_ij goes to the
+//                            right-hand side and the matrix keeps its form. Σ_j a_ij r_ij vanishes
+//                            inside a full lattice; one row below the surface the cut kernel makes
+//                            it ≈ 2 ∇C/ρ, and without the correction the hydrostatic field was no
+//                            solution (+10 Pa there): still water then kept a steady divergence
+//                            dt·Σ a_ij (p_i − p_j) ≈ 0.065 1/s at that row (measured, dr0 = 0.01 m),
+//                            its surface rows rose ~1.3 mm/s and the tank went unstable in ~1.5 s;
 //                            free-surface neighbours at p = 0 enter as known values;
 //  wall with fluid around:   p_w − Σ_f (W_wf/ΣW) p_f = Σ_f (W_wf/ΣW) ρ_f (a_f·r_wf + k_f r_wf·n), the
 //                            Adami et al. (2012, eq. 27) extrapolation normalised by ΣW — not
 //                            symmetric with the fluid rows. a_f, the ∇p/ρ it assumes, is the wall's
 //                            (g − a_w) along the normal n (the fluid must follow the wall) but the
-//                            fluid's own g − Du/Dt of the last step (p.acceleration) along the wall:
+//                            fluid's own ∇p/ρ of the last step (−p.acceleration) along the wall:
 //                            with (g − a_w) along the wall too, walls beside a falling column (dam
 //                            break, t = 3 ms) get p < 0 next to the p = 0 corner particle and suck it
 //                            through the side wall. k_f = min(0, (u*_f − dt g − u_w)·n)/dt for
