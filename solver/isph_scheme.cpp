@@ -7,8 +7,11 @@
 
 #include "artificial_viscosity.h"
 #include "particle_shifting.h"
+#include "piston_paddle.h"
+#include "structure.h"
 #include "time_step_control.h"
 #include "viscous_term.h"
+#include "wall_normal.h"
 
 namespace overtop::solver {
 
@@ -39,6 +42,10 @@ IsphScheme::IsphScheme(const CaseSpec& spec, const State& initial)
       lambda_ref_(lattice_kernel_sum(ctx_.kernel, spec.dr0)),
       poisson_solver_(spec.solver.ppe),
       surface_condition_{spec.solver.ppe.free_surface == FreeSurfacePressure::Extrapolated, 0.5 * spec.dr0} {
+  std::vector<WallSpec> walls = case_walls(spec);
+  const WallSpec paddle = paddle_wall(spec);
+  if (!paddle.points.empty()) walls.push_back(paddle);
+  wall_normal_by_id_ = wall_normals_by_id(initial.particles, walls);
   ctx_.eos = EquationOfState(spec.solver.rho0, kIncompressibleSoundSpeed);
 }
 
@@ -50,6 +57,7 @@ void IsphScheme::make_incompressible(Particles& p) const {
     if (!is_fluid(p.kind[i])) continue;
     p.mass[i] = rho0 * p.mass[i] / p.density[i];
     p.density[i] = rho0;
+    p.acceleration[i] = -ctx_.gravity;  // the built state is hydrostatic: −∇p/ρ = −g
   }
 }
 
@@ -122,31 +130,17 @@ Real IsphScheme::next_dt(const Particles& p) const {
   return dt;
 }
 
-// Free surface by the kernel sum at the start of the step (DESIGN §2: λ below 0.85–0.9), or by a
-// one-sided neighbourhood, |Σ_j V_j ∇_iW_ij| h above kOneSidedGradient: beside a wall that rises
-// above the water the wall particles lift the top row's λ to 0.84–0.88, so λ alone lets a corner
-// particle flip between surface and interior rows from step to step (≈ 0 in the bulk, 0.5–0.7 on
-// the top row of a lattice).
+// Free surface by the kernel sum at the start of the step, λ below the preset's Dirichlet threshold
+// (DESIGN §2: 0.85–0.9). Not also by a one-sided neighbourhood |Σ_j V_j ∇_iW_ij| h > 0.25, as
+// before: in the dam break's strained bulk near the bed (rows 2 dr0 apart along it, 0.6 dr0
+// across) that test reads 0.25–0.5 at λ = 0.9–1.05, well inside the fluid, and each such particle
+// made p = 0 a hole that pulled its neighbours in and through the bed, or flipped in and out of
+// the set and set the pressure there oscillating from step to step by ±2 kPa; in still water it
+// flagged nothing λ did not (the runs were identical at dr0 = 0.01 and 0.005 m).
 void IsphScheme::mark_free_surface(const Particles& p) {
-  constexpr Real kOneSidedGradient = 0.25;
-  const Index n = static_cast<Index>(p.size());
-  const Real h = ctx_.kernel.h();
   free_surface_.assign(p.size(), 0);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    if (!is_fluid(p.kind[ui])) continue;
-    if (p.kernel_sum[ui] < solver_.ppe.dirichlet_threshold) {
-      free_surface_[ui] = 1;
-      continue;
-    }
-    Vec2 grad_c = Vec2::Zero();
-    for_each_neighbour(p, grid_, ctx_, i, [&](Index j, const Vec2& rij, Real r) {
-      const auto uj = static_cast<std::size_t>(j);
-      grad_c += p.mass[uj] / p.density[uj] * ctx_.kernel.gradient_factor(r) * rij;
-    });
-    free_surface_[ui] = grad_c.norm() * h > kOneSidedGradient;
-  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    free_surface_[i] = is_fluid(p.kind[i]) && p.kernel_sum[i] < solver_.ppe.dirichlet_threshold;
 }
 
 // u* = u^n + dt (ν_E∇²u + g): the viscous term of WCSPH (Lo & Shao 2002, laminar + SPS + surface
@@ -155,11 +149,12 @@ void IsphScheme::predict_velocity(Particles& p, Real dt) {
   const Index n = static_cast<Index>(p.size());
   const bool artificial = solver_.viscosity == ViscosityModel::Artificial;
   const Real h = ctx_.kernel.h();
+  force_acceleration_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) {
-      p.acceleration[ui] = Vec2::Zero();
+      force_acceleration_[ui] = Vec2::Zero();
       continue;
     }
     const Vec2 vi = p.velocity[ui];
@@ -182,7 +177,7 @@ void IsphScheme::predict_velocity(Particles& p, Real dt) {
         acc += viscous_acceleration(p.mass[uj], mui, rhoi, muj, rhoj, r2, ctx_.eta2, F, vi - vj);
       }
     });
-    p.acceleration[ui] = acc;
+    force_acceleration_[ui] = acc;
   }
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -190,7 +185,7 @@ void IsphScheme::predict_velocity(Particles& p, Real dt) {
     if (!is_fluid(p.kind[ui])) continue;
     p.position0[ui] = p.position[ui];
     p.velocity0[ui] = p.velocity[ui];
-    p.velocity[ui] += dt * p.acceleration[ui];
+    p.velocity[ui] += dt * force_acceleration_[ui];
   }
 }
 
@@ -207,7 +202,11 @@ void IsphScheme::move_to_intermediate(Particles& p, Real dt) {
 PoissonSolveReport IsphScheme::solve_pressure(Particles& p, Real dt) {
   const auto t0 = Clock::now();
   compute_poisson_source(p, grid_, ctx_, solver_.ppe, dt, lambda_ref_, source_);
-  assemble_pressure_poisson(p, grid_, ctx_, free_surface_, surface_condition_, source_, system_);
+  wall_condition_.normal.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    wall_condition_.normal[i] = wall_normal_by_id_[static_cast<std::size_t>(p.id[i])];
+  wall_condition_.dt = dt;
+  assemble_pressure_poisson(p, grid_, ctx_, free_surface_, surface_condition_, wall_condition_, source_, system_);
   profile_.assembly += seconds_since(t0);
   const PoissonSolveReport report = poisson_solver_.solve(system_, pressure_);
   profile_.solve += report.seconds;
@@ -239,7 +238,8 @@ void IsphScheme::correct_velocity(Particles& p, Real dt) {
     // Kernel-gradient correction (Bonet & Lok 1999): exact for a linear field, so the hydrostatic
     // gradient holds up the surface row too, whose kernel the free surface cuts in half.
     if (std::abs(moment.determinant()) > 0.1) grad_p = moment.transpose().inverse() * grad_p;
-    p.velocity[ui] -= dt / p.density[ui] * grad_p;
+    p.acceleration[ui] = -grad_p / p.density[ui];  // kept for the next step's Poisson rows
+    p.velocity[ui] += dt * p.acceleration[ui];
   }
 }
 

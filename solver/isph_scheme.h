@@ -58,7 +58,10 @@ class IsphScheme final : public Scheme {
   std::vector<char> free_surface_;
   std::vector<Real> source_;
   std::vector<Vec2> shift_;
+  std::vector<Vec2> force_acceleration_;  // viscous + gravity, m/s², of the predictor
   PoissonSystem system_;
+  std::vector<Vec2> wall_normal_by_id_;  // walls are rigid: computed once, looked up by id
+  WallCondition wall_condition_;
   Eigen::VectorXd pressure_;
   IsphProfile profile_;
 };
