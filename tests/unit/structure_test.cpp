@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "solver/case_builder.h"
+#include "solver/geometry.h"
 #include "solver/integrity_check.h"
 #include "solver/spec_check.h"
 
@@ -125,4 +128,57 @@ TEST(Structure, FluidOnTheCrestNearItsLandwardEdgeIsNotInsideTheWall) {
   // 2 cm below the crest line and 2 cm from the drop it is inside.
   s.particles.position.back() = Vec2(edge[0] - 0.02, edge[1] - 0.02);
   EXPECT_EQ(check_state.check(s).status, StepStatus::ParticleInWall);
+}
+
+namespace {
+
+// Depth of x inside the structure near its crest (m; negative outside): the solid there is below
+// the crest line, landward of the seaward face and seaward of the landward drop.
+Real depth_in_structure(const StructureSpec& s, const std::vector<Vec2>& line, const Vec2& x) {
+  const Vec2 toe(s.toe_x, s.bed_level), seaward = crest_seaward_edge(s), landward = crest_landward_edge(s);
+  const Vec2 face = (seaward - toe).normalized();
+  const bool inside = x[1] < seaward[1] && x[0] < landward[0] && (x - toe).dot(Vec2(face[1], -face[0])) > 0.0;
+  const Real d = distance_to_polyline(x, line);
+  return inside ? d : -d;
+}
+
+}  // namespace
+
+TEST(Structure, AroundBothCrestCornersOnlyFluidDeepInTheWallIsInsideIt) {
+  // Every point within 5 cm of either crest corner (the seaward one, where the face meets the
+  // crest, and the landward one, where the crest meets the drop; both convex), on a 1 mm grid, for
+  // a 1:3 and a vertical face: a particle outside the structure or less than half a wall
+  // thickness into it is never "inside a wall"; one between half and a whole thickness deep
+  // always is. dr0 = 1 cm, three layers: 3 cm thick. Without the check's distance-to-every-line
+  // rule this fails at both corners, first at (2.485, 0.200) m: 1.5 cm under the seaward edge, in
+  // the crest's band, but only 1.42 cm from the 1:3 face.
+  for (StructureKind kind : {StructureKind::SlopingWall, StructureKind::VerticalWall}) {
+    const CaseSpec c = seawall_case(kind, 0.015);
+    const StructureSpec& s = *c.structure;
+    const std::vector<Vec2> line = case_walls(c)[0].points;
+    const Real thickness = 3 * c.dr0, margin = 1e-4;
+    IntegrityCheck integrity(c, 1e-4);
+    State state;
+    state.last_dt = 1e-4;
+    state.particles.add(Vec2::Zero(), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+    int flagged = 0, on_or_out = 0;
+    for (const Vec2& corner : {crest_seaward_edge(s), crest_landward_edge(s)})
+      for (int i = -50; i <= 50; ++i)
+        for (int j = -50; j <= 50; ++j) {
+          const Vec2 x = corner + 1e-3 * Vec2(i, j);
+          const Real depth = depth_in_structure(s, line, x);
+          if (std::abs(depth - 0.5 * thickness) < margin || depth > thickness - margin) continue;
+          state.particles.position[0] = x;
+          const StepStatus status = integrity.check(state).status;
+          if (depth < 0.5 * thickness) {
+            ++on_or_out;
+            ASSERT_EQ(status, StepStatus::Ok) << "at (" << x[0] << ", " << x[1] << "), " << depth << " m deep";
+          } else {
+            ++flagged;
+            ASSERT_EQ(status, StepStatus::ParticleInWall) << "at (" << x[0] << ", " << x[1] << "), " << depth << " m deep";
+          }
+        }
+    EXPECT_GT(flagged, 100);  // not vacuous: both kinds of point were tried
+    EXPECT_GT(on_or_out, 10000);
+  }
 }
