@@ -7,8 +7,8 @@
 // needs the lower crest to pass a measurable volume. Measured (13 Dec, load average 4-6 from other
 // jobs on the 2 cores): Rc = 0 let 38 particles over (gate 0.015222, behind it 0.015207 m3/m;
 // 8.7 particles per wave), Rc = 0.03 none; 583 s wall for both (379 and 203 s), far over the
-// physics label's budget, so it runs in the validation label until a shorter flume makes it
-// CI-sized.
+// physics label's budget, so it runs in the validation label; the CI-sized version (the paddle
+// moved up to 0.3 m from the beach, one steady wave) is tests/physics/overtopping_gate_basin_test.cpp.
 #include "tests/support/overtopping_run.h"
 
 using namespace overtop::test;
