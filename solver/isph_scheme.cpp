@@ -229,7 +229,7 @@ void IsphScheme::correct_velocity(Particles& p, Real dt) {
     // Kernel-gradient correction (Bonet & Lok 1999): exact for a linear field, so the hydrostatic
     // gradient holds up the surface row too, whose kernel the free surface cuts in half.
     if (std::abs(moment.determinant()) > 0.1) grad_p = moment.transpose().inverse() * grad_p;
-    p.acceleration[ui] = -grad_p / p.density[ui];  // kept for the next step's Poisson rows
+    p.acceleration[ui] = -grad_p / p.density[ui];  // kept for the next step's wall rows
     p.velocity[ui] += dt * p.acceleration[ui];
   }
 }

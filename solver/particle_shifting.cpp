@@ -16,7 +16,6 @@ void compute_particle_shift(const Particles& p, const NeighborGrid& grid, const 
     if (diffusivity <= 0.0) continue;
     Vec2 grad_c = Vec2::Zero();       // 1/m
     Vec2 grad_lambda = Vec2::Zero();  // 1/m
-    bool at_surface = free_surface[ui] != 0;
     const Real lambda_i = p.kernel_sum[ui];
     for_each_neighbour(p, grid, ctx, i, [&](Index j, const Vec2& rij, Real r) {
       const auto uj = static_cast<std::size_t>(j);
@@ -24,10 +23,9 @@ void compute_particle_shift(const Particles& p, const NeighborGrid& grid, const 
       const Real vj = p.mass[uj] / p.density[uj];
       grad_c += vj * grad_w;
       grad_lambda += vj * (p.kernel_sum[uj] - lambda_i) * grad_w;
-      at_surface |= is_fluid(p.kind[uj]) && free_surface[uj];
     });
     Vec2 dr = -diffusivity * grad_c;
-    if (at_surface) {
+    if (free_surface[ui]) {
       const Real norm = grad_lambda.norm();
       if (norm > 0.0) {
         const Vec2 normal = -grad_lambda / norm;

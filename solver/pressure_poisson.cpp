@@ -151,9 +151,8 @@ Real fluid_row(const RowContext& c, Index i, Emit& emit) {
     return 0.0;
   }
   row.finish(diagonal);
-  // Σ_j a_ij (p_i − p_j − ∇p_i·r_ij) = −s_i, with ∇p_i = −ρ_i p.acceleration_i of the last step.
-  const Vec2 grad_p = -rhoi * p.acceleration[ui];  // Pa/m
-  return -c.source[ui] + grad_p.dot(moment);
+  // Σ_j a_ij (p_i − p_j − ρ_i g·r_ij) = −s_i: the hydrostatic part moved to the right-hand side.
+  return -c.source[ui] + rhoi * c.ctx.gravity.dot(moment);
 }
 
 // p_w ΣW − Σ_f p_f W = Σ_f ρ_f W (a_f·r_wf + k_f (r_wf·n)), divided by ΣW (see the header).

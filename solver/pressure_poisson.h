@@ -46,21 +46,24 @@ struct WallCondition {
 };
 
 // p.acceleration of fluid particles holds the last step's pressure acceleration −∇p/ρ (m/s²), set by
-// the ISPH correction step (−g in a hydrostatic start).
+// the ISPH correction step (−g in a hydrostatic start), for the wall rows.
 // Fills the system row by row in particle order (rows in parallel, each written only by its own
 // thread into its own slice, so the matrix does not depend on the thread count):
 //  fluid on the free surface: p_i = 0, or p_i + d n·∇p_i = 0 when extrapolated (see .cpp);
-//  other fluid:              Σ_j a_ij (p_i − p_j − ∇p_i·r_ij) = −s_i, a_ij = −m_j 8/(ρ_i+ρ_j)² (r_ij·∇_iW_ij)/(r²+η²),
+//  other fluid:              Σ_j a_ij (p_i − p_j − ρ_i g·r_ij) = −s_i, a_ij = −m_j 8/(ρ_i+ρ_j)² (r_ij·∇_iW_ij)/(r²+η²),
 //                            the viscous term's Lo & Shao form with p for u (units 1/s², a_ij > 0),
-//                            with the first-order correction of corrected SPH Laplacians (e.g.
-//                            Fatehi & Manzari 2011) so that a linear field has none: ∇p_i is the
-//                            last step's (−ρ_i p.acceleration_i), so ∇p_i·Σ_j a_ij r_ij goes to the
-//                            right-hand side and the matrix keeps its form. Σ_j a_ij r_ij vanishes
-//                            inside a full lattice; one row below the surface the cut kernel makes
-//                            it ≈ 2 ∇C/ρ, and without the correction the hydrostatic field was no
-//                            solution (+10 Pa there): still water then kept a steady divergence
+//                            less its hydrostatic part (as Fourtakas et al. 2019 do for density
+//                            diffusion), which goes to the right-hand side, so the matrix keeps its
+//                            form and ρ g (η − y) is an exact solution. Σ_j a_ij r_ij vanishes
+//                            inside a full lattice, but one row below the surface the cut kernel
+//                            makes it ≈ 2 ∇C/ρ: without the correction the hydrostatic field was no
+//                            solution (+10 Pa there), still water kept a steady divergence
 //                            dt·Σ a_ij (p_i − p_j) ≈ 0.065 1/s at that row (measured, dr0 = 0.01 m),
-//                            its surface rows rose ~1.3 mm/s and the tank went unstable in ~1.5 s;
+//                            its surface rows rose ~1.3 mm/s and the tank went unstable in ~1.5 s.
+//                            The last step's ∇p_i in place of ρ_i g (a corrected Laplacian) did as
+//                            well there, but fed its own noise back and threw fluid out of the
+//                            solitary_slope run at t = 1.1 s (dr0 = 0.025 m), which with ρ_i g
+//                            runs its first 2 s (the length tried);
 //                            free-surface neighbours at p = 0 enter as known values;
 //  wall with fluid around:   p_w − Σ_f (W_wf/ΣW) p_f = Σ_f (W_wf/ΣW) ρ_f (a_f·r_wf + k_f r_wf·n), the
 //                            Adami et al. (2012, eq. 27) extrapolation normalised by ΣW — not

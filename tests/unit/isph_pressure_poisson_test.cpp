@@ -224,9 +224,8 @@ TEST(IsphPressurePoisson, BedPushesBackOnApproachingSurfaceFluid) {
   }
 }
 
-// With the hydrostatic gradient as the last step's (−∇p/ρ = −g), the linear correction of the
-// fluid rows makes ρ g (d − y) the exact solution, top rows included (the uncorrected Laplacian
-// put +10 Pa one row below the surface). Tolerance fixed before the result was seen: 0.1 % of the
+// With their hydrostatic part on the right-hand side, the fluid rows make ρ g (d − y) the exact
+// solution, top rows included (the Laplacian alone put +10 Pa one row below the surface). Tolerance fixed before the result was seen: 0.1 % of the
 // local ρ g (level − y) at every fluid particle. The first run met it everywhere but near the side
 // walls' top corners (up to 3 %, 1.6 Pa, at the corner particle, 0.11 % four columns in: the walls
 // rising above the water tilt the extrapolated surface condition's normal there, which this change
