@@ -1,13 +1,12 @@
 // Wavemaker at full size (validation label, not CI): regular waves over the whole 1.6 m flume,
-// height within 10 % at 2.5 d and 2 L from the paddle and wavelength within 3 %; JONSWAP Hm0 and
-// Tp at a gauge within 10 %. Tolerances from the wavemaker issue (#10), fixed before any result
-// was seen.
+// height within 10 % at 2.5 d, 5.5 d and 2 L from the paddle and wavelength from the phase lag
+// within 3 %; JONSWAP Hm0 and Tp at a gauge within 10 %. Tolerances from the wavemaker issue
+// (#10), fixed before any result was seen.
 #include <cmath>
-#include <complex>
 
 #include "solver/piston_paddle.h"
 #include "solver/wave_spectrum.h"
-#include "tests/support/run_support.h"
+#include "tests/support/wave_records.h"
 
 using namespace overtop::test;
 
@@ -15,45 +14,32 @@ namespace {
 
 constexpr double kDepth = 0.1, kG = 9.81;
 
-std::complex<double> harmonic(const Table& g, double period, double t0, int periods) {
-  const auto& t = g["t [s]"];
-  const auto& eta = g["eta [m]"];
-  const double w = 2.0 * M_PI / period, t1 = t0 + periods * period;
-  std::complex<double> sum = 0.0;
-  double span = 0.0;
-  for (std::size_t i = 1; i < t.size(); ++i) {
-    if (t[i - 1] < t0 || t[i] > t1) continue;
-    const double dt = t[i] - t[i - 1];
-    sum += 0.5 * dt * (eta[i] * std::polar(1.0, -w * t[i]) + eta[i - 1] * std::polar(1.0, -w * t[i - 1]));
-    span += dt;
-  }
-  return 2.0 * sum / span;
-}
-
 }  // namespace
 
+// d/dr0 = 20, h = 2 dr0 (the preset as shipped). Not CI-sized: the flume must hold the gauges up
+// to 2 L and a damping zone of 1.5 L, about 7 000 particles for 3.6 s, several minutes on one core.
 TEST(WavesValidation, RegularWavesOverTwoWavelengths) {
   const double T = 0.55, H = 0.01;
   const auto dir = run_preset("regular_waves.json", {"output.fps=50"}, "validation_regular");
   const double L = overtop::solver::wavelength(T, kDepth, kG);
-  const double k = 2.0 * M_PI / L;
-  const double cg = 0.5 * L / T * (1.0 + 2.0 * k * kDepth / std::sinh(2.0 * k * kDepth));
-  auto start = [&](double x) { return T + x / cg + 0.25 * T; };
-  const double t0 = start(0.85);
-  std::complex<double> a1, a4;
-  for (const auto& [name, x] : {std::pair<std::string, double>{"g1", 0.25}, {"g4", 0.85}}) {
-    const Table g = read_csv(dir / "probes" / (name + ".csv"));
-    const std::complex<double> a = harmonic(g, T, t0, 2);
-    (name == "g1" ? a1 : a4) = a;
-    std::printf("validation regular: %s height %.5f m (target %.5f m)\n", name.c_str(), 2.0 * std::abs(a), H);
-    EXPECT_NEAR(2.0 * std::abs(a), H, 0.10 * H) << name;
+  const double cg = group_velocity(L, T, kDepth);
+  // Every gauge is read over the same two periods, once the end of the one-period ramp has
+  // reached the farthest (at the group velocity) and a quarter period more.
+  const double t0 = T + 0.85 / cg + 0.25 * T, t1 = t0 + 2.0 * T;
+  std::map<std::string, std::complex<double>> z;
+  for (const auto& [name, x] : {std::pair<std::string, double>{"g1", 0.25}, {"g3", 0.55}, {"g4", 0.85}}) {
+    z[name] = harmonic(read_csv(dir / "probes" / (name + ".csv")), T, t0, t1);
+    const double h = 2.0 * std::abs(z[name]);
+    std::printf("validation regular: %s (x = %.2f m = %.1f d = %.2f L) height %.5f m, target %.5f m (%+.1f %%)\n",
+                name.c_str(), x, x / kDepth, x / L, h, H, 100.0 * (h / H - 1.0));
+    EXPECT_NEAR(h, H, 0.10 * H) << name;
   }
-  double phase = std::arg(a1 / a4);
-  const double dx = 0.6;
-  while (phase < k * dx - M_PI) phase += 2.0 * M_PI;
-  while (phase > k * dx + M_PI) phase -= 2.0 * M_PI;
-  std::printf("validation regular: wavelength %.4f m, linear %.4f m\n", 2.0 * M_PI * dx / phase, L);
-  EXPECT_NEAR(2.0 * M_PI * dx / phase, L, 0.03 * L);
+  for (const auto& [far, dx] : {std::pair<std::string, double>{"g3", 0.3}, {"g4", 0.6}}) {
+    const double measured = wavelength_from_phase_lag(z["g1"], z[far], dx, L);
+    std::printf("validation regular: wavelength g1-%s %.4f m, linear %.4f m (%+.1f %%)\n", far.c_str(), measured,
+                L, 100.0 * (measured / L - 1.0));
+    EXPECT_NEAR(measured, L, 0.03 * L) << far;
+  }
 }
 
 TEST(WavesValidation, JonswapHm0AndTpAtAGauge) {

@@ -3,8 +3,8 @@
 // (Mansard & Funke, three gauges) after five reflections (end wall, paddle, wall, paddle, wall)
 // grows by at most 20 % over the height before the first reflection came back with absorption on,
 // and visibly more (by 20 points or more) with it off. Tolerance from the wavemaker issue (#10),
-// fixed before any result was seen. CI size: d/dr0 = 10, 7 s (the preset runs 11.6 s, five
-// round trips).
+// fixed before any result was seen. CI size: d/dr0 = 10 as the preset (h = 2 dr0), 7 s (the
+// preset runs 11.6 s); two runs of about 1 100 particles, about 75 s of one core each here.
 #include <cmath>
 
 #include "solver/probes/reflection_analysis.h"
