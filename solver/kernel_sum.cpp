@@ -4,28 +4,19 @@ namespace overtop::solver {
 
 void compute_kernel_sum(Particles& p, const NeighborGrid& grid, const SphContext& ctx) {
   const Index n = static_cast<Index>(p.size());
-  const Real w0 = ctx.kernel.value(0.0);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) {
-      p.kernel_sum[ui] = 1.0;
-      p.position_divergence[ui] = 2.0;
+      store_wall_kernel_sum(p, ui);
       continue;
     }
-    Real lambda = w0 * p.mass[ui] / p.density[ui];
-    Real div = 0.0;
-    Index count = 0;
+    KernelSumSums s = start_kernel_sum(p, ui, ctx.kernel);
     for_each_neighbour(p, grid, ctx, i, [&](Index j, const Vec2& rij, Real r) {
       const auto uj = static_cast<std::size_t>(j);
-      const Real vj = p.mass[uj] / p.density[uj];
-      lambda += vj * ctx.kernel.value(r);
-      div -= vj * rij.squaredNorm() * ctx.kernel.gradient_factor(r);
-      ++count;
+      s.add(p.mass[uj] / p.density[uj], rij, r, ctx.kernel.gradient_factor(r), ctx.kernel);
     });
-    p.kernel_sum[ui] = lambda;
-    p.position_divergence[ui] = div;
-    p.neighbour_count[ui] = count;
+    store_kernel_sum(p, ui, s);
   }
 }
 

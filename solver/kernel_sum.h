@@ -6,6 +6,32 @@
 
 namespace overtop::solver {
 
+// The sums of one particle, pair by pair, so that another neighbour loop can carry them along
+// (viscosity_fields runs them with the SPS velocity gradient in one pass).
+struct KernelSumSums {
+  Real lambda;  // starts at the particle's own V_i W(0)
+  Real divergence = 0.0;
+  Index count = 0;
+  void add(Real vj, const Vec2& rij, Real r, Real grad_factor, const Kernel& kernel) {
+    lambda += vj * kernel.value(r);
+    divergence -= vj * rij.squaredNorm() * grad_factor;
+    ++count;
+  }
+};
+inline KernelSumSums start_kernel_sum(const Particles& p, std::size_t i, const Kernel& kernel) {
+  return KernelSumSums{kernel.value(0.0) * p.mass[i] / p.density[i]};
+}
+inline void store_kernel_sum(Particles& p, std::size_t i, const KernelSumSums& s) {
+  p.kernel_sum[i] = s.lambda;
+  p.position_divergence[i] = s.divergence;
+  p.neighbour_count[i] = s.count;
+}
+// What wall particles hold, so that neighbours and outputs read a full kernel there.
+inline void store_wall_kernel_sum(Particles& p, std::size_t i) {
+  p.kernel_sum[i] = 1.0;
+  p.position_divergence[i] = 2.0;
+}
+
 // Sets kernel_sum, position_divergence and neighbour_count of fluid particles.
 void compute_kernel_sum(Particles& p, const NeighborGrid& grid, const SphContext& ctx);
 

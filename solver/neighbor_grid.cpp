@@ -1,5 +1,7 @@
 #include "neighbor_grid.h"
 
+#include <omp.h>
+
 namespace overtop::solver {
 
 std::vector<Index> NeighborGrid::build(const std::vector<Vec2>& positions, const Vec2& lo,
@@ -31,26 +33,33 @@ void NeighborGrid::build_lists(const std::vector<Vec2>& x, Real radius) {
   const Index n = static_cast<Index>(x.size());
   const Real r2 = radius * radius;
   list_start_.assign(x.size() + 1, 0);
-  // Count, prefix-sum, fill: each particle writes only its own range, so the lists are the
-  // same whatever the thread count.
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    std::size_t count = 0;
-    const Vec2 xi = x[static_cast<std::size_t>(i)];
-    for_each_candidate(xi, [&](Index j) {
-      if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) ++count;
-    });
-    list_start_[static_cast<std::size_t>(i) + 1] = static_cast<std::uint32_t>(count);
-  }
-  for (std::size_t i = 0; i < x.size(); ++i) list_start_[i + 1] += list_start_[i];
-  list_.resize(list_start_.back());
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    std::size_t k = list_start_[static_cast<std::size_t>(i)];
-    const Vec2 xi = x[static_cast<std::size_t>(i)];
-    for_each_candidate(xi, [&](Index j) {
-      if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) list_[k++] = j;
-    });
+  // One walk over the cells: each thread appends the lists of its own block of particles to its
+  // own buffer, and the buffers are then joined in thread order. A static schedule gives the
+  // blocks to the threads in that order, so the lists are the same whatever the thread count.
+  // (Counting first and filling after cost a second walk, a tenth of a wave step.)
+#pragma omp parallel
+  {
+#pragma omp single
+    thread_lists_.resize(static_cast<std::size_t>(omp_get_num_threads()));
+    std::vector<Index>& mine = thread_lists_[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.clear();
+    Index first = n;
+#pragma omp for schedule(static)
+    for (Index i = 0; i < n; ++i) {
+      first = std::min(first, i);
+      const std::size_t before = mine.size();
+      const Vec2 xi = x[static_cast<std::size_t>(i)];
+      for_each_candidate(xi, [&](Index j) {
+        if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) mine.push_back(j);
+      });
+      list_start_[static_cast<std::size_t>(i) + 1] = static_cast<std::uint32_t>(mine.size() - before);
+    }
+#pragma omp single
+    {
+      for (std::size_t i = 0; i < x.size(); ++i) list_start_[i + 1] += list_start_[i];
+      list_.resize(list_start_.back());
+    }
+    if (first < n) std::copy(mine.begin(), mine.end(), list_.begin() + list_start_[static_cast<std::size_t>(first)]);
   }
   has_lists_ = true;
 }

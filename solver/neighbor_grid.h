@@ -65,6 +65,7 @@ class NeighborGrid {
   // neighbours each stays far below 2^32, and the offsets are 4 of the bytes every particle costs.
   std::vector<std::uint32_t> list_start_;
   std::vector<Index> list_;
+  std::vector<std::vector<Index>> thread_lists_;  // build_lists' per-thread buffers, kept for reuse
   bool has_lists_ = false;
 };
 

@@ -14,8 +14,9 @@ struct GridBounds {
 GridBounds grid_bounds(const Particles& p, const Vec2& domain_min, const Vec2& domain_max, Real support);
 
 // Building the lists costs two passes over the 3×3 cells (count, fill); walking the cells costs
-// one per neighbour loop. WCSPH has one or two loops per evaluation and walks the cells; ISPH has
-// about seven and builds lists. Both visit the same neighbours in the same order.
+// one per neighbour loop. WCSPH builds them only when a step has four loops or more (symplectic
+// with SPS or surface viscosity); ISPH has about seven and always builds them. Both visit the
+// same neighbours in the same order.
 enum class NeighbourLists { Build, None };
 
 // With NeighbourLists::Build, also builds the grid's neighbour lists with radius bounds.cell.

@@ -6,6 +6,20 @@
 
 namespace overtop::solver {
 
+// ∂u_a/∂x_b of one particle, pair by pair (walls with their mirrored velocity), so that another
+// neighbour loop can carry it along.
+struct VelocityGradientSum {
+  Eigen::Matrix<Real, 2, 2> grad = Eigen::Matrix<Real, 2, 2>::Zero();
+  void add(Real vj, const Vec2& dv, const Vec2& rij, Real grad_factor) {
+    grad += vj * dv * (rij * grad_factor).transpose();
+  }
+};
+inline Vec2 viscous_velocity(const Particles& p, std::size_t j) {
+  return is_fluid(p.kind[j]) ? p.velocity[j] : p.wall_velocity[j];
+}
+// ν_T = l² |S| with l = C_s dr0, and the vorticity.
+void store_sps_turbulence(Particles& p, std::size_t i, const VelocityGradientSum& s, Real l2);
+
 // Sets nu_turbulent and vorticity of fluid particles; `cs` = 0 leaves ν_T = 0 but still
 // computes the vorticity.
 void compute_sps_turbulence(Particles& p, const NeighborGrid& grid, const SphContext& ctx, Real cs);

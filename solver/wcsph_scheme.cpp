@@ -10,8 +10,16 @@
 namespace overtop::solver {
 
 namespace {
-// One or two neighbour loops per evaluation: walking the cells is cheaper than building lists.
-constexpr NeighbourLists kLists = NeighbourLists::None;
+// Building the lists costs about two cell walks. Measured with overtop_bench on one thread:
+// with 2 or 3 neighbour loops a step (Verlet, artificial or laminar + SPS) walking the cells is
+// 9-24 % faster; with 6 (symplectic + SPS) the lists are 7 % faster at h = 1.3 dr0 and 19 % on
+// the h = 2 dr0 wave presets.
+NeighbourLists neighbour_lists_for(const SolverSpec& solver, const ViscositySettings& viscosity) {
+  const int evaluations = solver.integrator == IntegratorKind::Verlet ? 1 : 2;
+  // Wall extrapolation and the rates; the kernel sum and SPS share one more.
+  const int loops = 2 + ((viscosity.surface_each_step || viscosity.cs > 0.0) ? 1 : 0);
+  return evaluations * loops >= 4 ? NeighbourLists::Build : NeighbourLists::None;
+}
 }  // namespace
 
 WcsphScheme::WcsphScheme(const CaseSpec& spec, const State& initial)
@@ -19,6 +27,7 @@ WcsphScheme::WcsphScheme(const CaseSpec& spec, const State& initial)
       ctx_(make_context(spec)),
       viscosity_(make_viscosity_settings(spec)),
       bounds_(grid_bounds(initial.particles, spec.domain.min, spec.domain.max, ctx_.kernel.support())),
+      lists_(neighbour_lists_for(spec.solver, viscosity_)),
       surface_y_(spec.domain.min[1]) {
   const Particles& p = initial.particles;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -121,7 +130,7 @@ void WcsphScheme::compute_rates(Particles& p) {
 
 void WcsphScheme::update_output_fields(State& state) {
   if (!has_output_only_fields(viscosity_)) return;
-  sort_particles(state.particles, grid_, bounds_, kLists);
+  sort_particles(state.particles, grid_, bounds_, lists_);
   solver::update_output_fields(state.particles, grid_, ctx_, viscosity_);
 }
 
@@ -143,7 +152,7 @@ StepReport WcsphScheme::step(State& state) {
 // mid-point, then the corrector. Two force evaluations per step.
 void WcsphScheme::symplectic_step(State& state) {
   Particles& p = state.particles;
-  sort_particles(p, grid_, bounds_, kLists);
+  sort_particles(p, grid_, bounds_, lists_);
   const Real dt = next_dt(evaluate(p));
   const Index n = static_cast<Index>(p.size());
   const Real half = 0.5 * dt;
@@ -177,7 +186,7 @@ void WcsphScheme::symplectic_step(State& state) {
 // with a plain Euler step every `verlet_euler_every` steps to keep the two sequences together.
 void WcsphScheme::verlet_step(State& state) {
   Particles& p = state.particles;
-  sort_particles(p, grid_, bounds_, kLists);
+  sort_particles(p, grid_, bounds_, lists_);
   const Real dt = next_dt(evaluate(p));
   const bool euler = state.step % std::max(1, solver_.verlet_euler_every) == 0;
   const Index n = static_cast<Index>(p.size());

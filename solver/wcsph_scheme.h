@@ -32,6 +32,7 @@ class WcsphScheme final : public Scheme {
   ViscositySettings viscosity_;
   NeighborGrid grid_;
   GridBounds bounds_;
+  NeighbourLists lists_;        // see neighbour_lists_for in the .cpp
   Real surface_y_;              // reference height of the hydrostatic density (Fourtakas)
   std::vector<Real> rho_hydro_;    // scratch: hydrostatic density at each particle's height
   std::vector<Real> p_over_rho2_;  // scratch: p/ρ²
