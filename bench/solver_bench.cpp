@@ -3,7 +3,9 @@
 // with its own settings (Verlet, artificial viscosity), with Verlet and laminar + SPS (the issue's
 // second DualSPHysics figure, 361 wall s per simulated s) and with Overtop's default, symplectic
 // with laminar + SPS; with DualSPHysics's settings again at t = 0.3 s, where the flow has spread;
-// and with ISPH (laminar + SPS, its default shifting and Jacobi-preconditioned BiCGSTAB).
+// and with ISPH (laminar + SPS, its default shifting and Jacobi-preconditioned BiCGSTAB). Then the
+// wave presets' settings (symplectic, SPS, surface viscosity, h = 2 dr0) on cases/solitary_slope.json
+// at its default dr0 and at the validation's 1 cm.
 // Thread count: OMP_NUM_THREADS (run once with 1 and once with 2).
 #include <benchmark/benchmark.h>
 
@@ -18,6 +20,12 @@ using overtop::app::load_preset;
 
 enum class Settings { VerletArtificial, VerletLaminarSps, SymplecticLaminarSps, Isph };
 
+overtop::solver::CaseSpec preset(const std::string& file, const std::vector<std::string>& sets) {
+  auto loaded = load_preset(std::string(OVERTOP_SOURCE_DIR) + "/cases/" + file, sets);
+  if (!loaded.ok()) throw std::runtime_error("cannot load " + file);
+  return loaded.preset->spec;
+}
+
 overtop::solver::CaseSpec dam_break_1m(double dr0, Settings settings) {
   std::vector<std::string> sets{"dr0=" + std::to_string(dr0)};
   if (settings != Settings::VerletArtificial) {
@@ -26,16 +34,13 @@ overtop::solver::CaseSpec dam_break_1m(double dr0, Settings settings) {
   }
   if (settings == Settings::SymplecticLaminarSps) sets.push_back("solver.integrator=symplectic");
   if (settings == Settings::Isph) sets.push_back("solver.scheme=isph");
-  auto loaded = load_preset(std::string(OVERTOP_SOURCE_DIR) + "/cases/dam_break_1m.json", sets);
-  if (!loaded.ok()) throw std::runtime_error("cannot load dam_break_1m.json");
-  return loaded.preset->spec;
+  return preset("dam_break_1m.json", sets);
 }
 
 // `from` s of simulated time first: the start-up (20 steps), or the splashing flow late in the run,
 // where the flow has spread over the tank and each particle has more neighbours.
-void run_steps(benchmark::State& state, Settings settings, double from = 0.0) {
-  const double dr0 = static_cast<double>(state.range(0)) / 100000.0;
-  overtop::solver::Simulation sim(dam_break_1m(dr0, settings));
+void run_steps(benchmark::State& state, const overtop::solver::CaseSpec& spec, double from = 0.0) {
+  overtop::solver::Simulation sim(spec);
   for (int i = 0; i < 20; ++i) sim.step();
   sim.advance_to(from);
   std::int64_t steps = 0;
@@ -49,11 +54,26 @@ void run_steps(benchmark::State& state, Settings settings, double from = 0.0) {
   state.counters["dt_s"] = sim.state().last_dt;
 }
 
-void BM_WcsphVerletArtificial(benchmark::State& state) { run_steps(state, Settings::VerletArtificial); }
-void BM_WcsphVerletLaminarSps(benchmark::State& state) { run_steps(state, Settings::VerletLaminarSps); }
-void BM_WcsphSymplecticLaminarSps(benchmark::State& state) { run_steps(state, Settings::SymplecticLaminarSps); }
-void BM_WcsphVerletArtificialAt0_3s(benchmark::State& state) { run_steps(state, Settings::VerletArtificial, 0.3); }
-void BM_IsphLaminarSps(benchmark::State& state) { run_steps(state, Settings::Isph); }
+double dr0_of(const benchmark::State& state) { return static_cast<double>(state.range(0)) / 100000.0; }
+
+void BM_WcsphVerletArtificial(benchmark::State& state) {
+  run_steps(state, dam_break_1m(dr0_of(state), Settings::VerletArtificial));
+}
+void BM_WcsphVerletLaminarSps(benchmark::State& state) {
+  run_steps(state, dam_break_1m(dr0_of(state), Settings::VerletLaminarSps));
+}
+void BM_WcsphSymplecticLaminarSps(benchmark::State& state) {
+  run_steps(state, dam_break_1m(dr0_of(state), Settings::SymplecticLaminarSps));
+}
+void BM_WcsphVerletArtificialAt0_3s(benchmark::State& state) {
+  run_steps(state, dam_break_1m(dr0_of(state), Settings::VerletArtificial), 0.3);
+}
+void BM_IsphLaminarSps(benchmark::State& state) { run_steps(state, dam_break_1m(dr0_of(state), Settings::Isph)); }
+// From the start, as the paddle begins its stroke: a step costs the same once the wave runs (the
+// neighbour count hardly changes), and reaching it would take 7 000 steps at 1 cm.
+void BM_WcsphWavesSolitarySlope(benchmark::State& state) {
+  run_steps(state, preset("solitary_slope.json", {"dr0=" + std::to_string(dr0_of(state))}));
+}
 
 // Argument: dr0 in units of 1e-5 m. 1000 → 0.01 m (≈ 23 000 particles), 316 → ≈ 210 000.
 BENCHMARK(BM_WcsphVerletArtificial)->Arg(1000)->Arg(316)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
@@ -64,5 +84,8 @@ BENCHMARK(BM_WcsphVerletArtificialAt0_3s)->Arg(1000)->Unit(benchmark::kMilliseco
 
 // ISPH's step is dt_max = 1 ms here while the column starts to fall, 30× WCSPH's.
 BENCHMARK(BM_IsphLaminarSps)->Arg(1000)->Arg(316)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+
+// 2750 → the preset's 2.75 cm (10 636 particles), 1000 → 1 cm (about 67 000).
+BENCHMARK(BM_WcsphWavesSolitarySlope)->Arg(2750)->Arg(1000)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 }  // namespace

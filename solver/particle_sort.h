@@ -13,7 +13,7 @@ struct GridBounds {
 // Bounds covering the domain and every wall particle, plus one cell.
 GridBounds grid_bounds(const Particles& p, const Vec2& domain_min, const Vec2& domain_max, Real support);
 
-// Building the lists costs two passes over the 3×3 cells (count, fill); walking the cells costs
+// Building the lists costs one walk over the 3×3 cells plus the writes; walking the cells costs
 // one per neighbour loop. WCSPH builds them only when a step has four loops or more (symplectic
 // with SPS or surface viscosity); ISPH has about seven and always builds them. Both visit the
 // same neighbours in the same order.

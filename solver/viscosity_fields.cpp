@@ -20,7 +20,7 @@ ViscositySettings make_viscosity_settings(const CaseSpec& spec) {
 namespace {
 
 // The kernel sum and the SPS velocity gradient in one neighbour loop: they read the same pairs,
-// and two loops cost a wave step a fifth more.
+// and as two loops they made a wave step half as costly again (docs/performance.md).
 void compute_kernel_sum_and_sps(Particles& p, const NeighborGrid& grid, const SphContext& ctx, Real cs) {
   const Index n = static_cast<Index>(p.size());
   const Real l2 = (cs * ctx.dr0) * (cs * ctx.dr0);

@@ -10,7 +10,7 @@
 namespace overtop::solver {
 
 namespace {
-// Building the lists costs about two cell walks. Measured with overtop_bench on one thread:
+// Measured with overtop_bench on one thread, when building the lists took two cell walks:
 // with 2 or 3 neighbour loops a step (Verlet, artificial or laminar + SPS) walking the cells is
 // 9-24 % faster; with 6 (symplectic + SPS) the lists are 7 % faster at h = 1.3 dr0 and 19 % on
 // the h = 2 dr0 wave presets.

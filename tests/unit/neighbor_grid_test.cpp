@@ -1,5 +1,6 @@
 // The cell-linked list finds exactly the pairs a brute-force search finds.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <random>
@@ -44,7 +45,36 @@ TEST(NeighborGrid, OrderIsStableForEqualCells) {
   EXPECT_EQ(order, (std::vector<Index>{0, 2, 3, 1}));
 }
 
-// WCSPH walks the cells and ISPH the lists; the sums must not depend on which, so both give
+// Each thread fills its own block's lists and the blocks are joined in thread order: the lists
+// must be the same with 1, 2 and 3 threads (3 does not divide the particle count).
+TEST(NeighborGrid, ListsAreTheSameWhateverTheThreadCount) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<Real> u(0.0, 1.0);
+  Particles p;
+  for (int k = 0; k < 3001; ++k)
+    p.add(Vec2(u(rng) * 0.5, u(rng) * 0.25), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+  const GridBounds bounds = grid_bounds(p, Vec2(0, 0), Vec2(0.5, 0.25), 0.02);
+  auto lists_with = [&](int threads) {
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    Particles q = p;
+    NeighborGrid grid;
+    sort_particles(q, grid, bounds, NeighbourLists::Build);
+    omp_set_num_threads(before);
+    std::vector<std::vector<Index>> all(q.size());
+    for (std::size_t i = 0; i < q.size(); ++i)
+      grid.for_each_listed(static_cast<Index>(i), [&](Index j) { all[i].push_back(j); });
+    return all;
+  };
+  const auto one = lists_with(1);
+  std::size_t entries = 0;
+  for (const auto& l : one) entries += l.size();
+  EXPECT_GT(entries, 20 * one.size());
+  EXPECT_EQ(lists_with(2), one);
+  EXPECT_EQ(lists_with(3), one);
+}
+
+// WCSPH walks the cells when a step has few neighbour loops and the lists otherwise, ISPH the lists; the sums must not depend on which, so both give
 // the same neighbours in the same order, also after the particles moved within the step.
 TEST(NeighborGrid, CellWalkMatchesListsAfterSmallMoves) {
   std::mt19937 rng(11);
