@@ -13,7 +13,7 @@ namespace {
 // Measured with overtop_bench on one thread, when building the lists took two cell walks:
 // with 2 or 3 neighbour loops a step (Verlet, artificial or laminar + SPS) walking the cells is
 // 9-24 % faster; with 6 (symplectic + SPS) the lists are 7 % faster at h = 1.3 dr0 and 19 % on
-// the h = 2 dr0 wave presets.
+// the h = 2 dr0 wave presets. With one-walk lists and two threads the two are even.
 NeighbourLists neighbour_lists_for(const SolverSpec& solver, const ViscositySettings& viscosity) {
   const int evaluations = solver.integrator == IntegratorKind::Verlet ? 1 : 2;
   // Wall extrapolation and the rates; the kernel sum and SPS share one more.
