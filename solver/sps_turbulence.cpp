@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "neighbour_sums.h"
+
 namespace overtop::solver {
 
 void store_sps_turbulence(Particles& p, std::size_t i, const VelocityGradientSum& s, Real l2) {
@@ -13,20 +15,7 @@ void store_sps_turbulence(Particles& p, std::size_t i, const VelocityGradientSum
 }
 
 void compute_sps_turbulence(Particles& p, const NeighborGrid& grid, const SphContext& ctx, Real cs) {
-  const Index n = static_cast<Index>(p.size());
-  const Real l2 = (cs * ctx.dr0) * (cs * ctx.dr0);
-#pragma omp parallel for schedule(static)
-  for (Index i = 0; i < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    if (!is_fluid(p.kind[ui])) continue;
-    VelocityGradientSum s;
-    const Vec2 vi = p.velocity[ui];
-    for_each_neighbour(p, grid, ctx, i, [&](Index j, const Vec2& rij, Real r) {
-      const auto uj = static_cast<std::size_t>(j);
-      s.add(p.mass[uj] / p.density[uj], viscous_velocity(p, uj) - vi, rij, ctx.kernel.gradient_factor(r));
-    });
-    store_sps_turbulence(p, ui, s, l2);
-  }
+  compute_neighbour_sums<false, true>(p, grid, ctx, cs);
 }
 
 }  // namespace overtop::solver

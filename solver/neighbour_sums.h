@@ -1,0 +1,36 @@
+#pragma once
+// The per-particle neighbour sums that come before the forces: the kernel sum (free-surface
+// detection) and the SPS velocity gradient, either alone or both in one loop, since they read the
+// same pairs (as two loops they made a wave step half as costly again: docs/performance.md).
+#include "kernel_sum.h"
+#include "sps_turbulence.h"
+
+namespace overtop::solver {
+
+template <bool kKernelSum, bool kSps>
+void compute_neighbour_sums(Particles& p, const NeighborGrid& grid, const SphContext& ctx, Real cs) {
+  const Index n = static_cast<Index>(p.size());
+  const Real l2 = (cs * ctx.dr0) * (cs * ctx.dr0);
+#pragma omp parallel for schedule(static)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!is_fluid(p.kind[ui])) {
+      if constexpr (kKernelSum) store_wall_kernel_sum(p, ui);
+      continue;
+    }
+    KernelSumSums sums = start_kernel_sum(p, ui, ctx.kernel);
+    VelocityGradientSum gradient;
+    const Vec2 vi = p.velocity[ui];
+    for_each_neighbour(p, grid, ctx, i, [&](Index j, const Vec2& rij, Real r) {
+      const auto uj = static_cast<std::size_t>(j);
+      const Real vj = p.mass[uj] / p.density[uj];
+      const Real f = ctx.kernel.gradient_factor(r);
+      if constexpr (kKernelSum) sums.add(vj, rij, r, f, ctx.kernel);
+      if constexpr (kSps) gradient.add(vj, viscous_velocity(p, uj) - vi, rij, f);
+    });
+    if constexpr (kKernelSum) store_kernel_sum(p, ui, sums);
+    if constexpr (kSps) store_sps_turbulence(p, ui, gradient, l2);
+  }
+}
+
+}  // namespace overtop::solver
