@@ -113,6 +113,13 @@ void plan_key_sweep(const std::string& argument, ComparePlan& plan, std::vector<
   }
 }
 
+// The same problem for several members (a bad key swept) is reported once.
+void add_once(std::vector<Problem>& problems, Problem p) {
+  for (const Problem& q : problems)
+    if (format_problem(q) == format_problem(p)) return;
+  problems.push_back(std::move(p));
+}
+
 }  // namespace
 
 std::vector<std::string> split_values(const std::string& list) {
@@ -208,14 +215,10 @@ ComparePlanResult plan_compare(const CompareRequest& request) {
     LoadResult loaded = load_preset(request.preset_file, sets);
     if (!loaded.ok()) {
       // The same problem for several members (a bad key swept) is reported once.
-      for (Problem& p : loaded.problems) {
-        bool seen = false;
-        for (const Problem& q : result.problems)
-          seen = seen || format_problem(q) == format_problem(p);
-        if (!seen) result.problems.push_back(std::move(p));
-      }
+      for (Problem& p : loaded.problems) add_once(result.problems, std::move(p));
       continue;
     }
+    for (Problem& w : loaded.warnings) add_once(result.warnings, std::move(w));
     m.preset = std::move(*loaded.preset);
     if (plan.kind == CompareKind::SurfaceViscosityOnOff && m.preset.spec.surface_viscosity.enabled)
       m.label = sv_on_label(solver::resolved_surface_viscosity(m.preset.spec));

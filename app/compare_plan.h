@@ -53,6 +53,7 @@ struct ComparePlan {
 struct ComparePlanResult {
   std::optional<ComparePlan> plan;  // set exactly when problems is empty
   std::vector<Problem> problems;    // every problem of the request and of every member
+  std::vector<Problem> warnings;    // every member's, each once
   bool ok() const { return plan.has_value(); }
 };
 

@@ -43,6 +43,7 @@ int check_presets(const std::vector<std::string>& files, const std::vector<std::
     LoadResult r = load_preset(f, sets);
     if (r.ok()) {
       std::cout << f << ": ok (" << r.preset->spec.name << ")\n";
+      std::cerr << format_warnings(r.warnings);
     } else {
       std::cerr << format_problems(r.problems);
       ++bad;
@@ -57,6 +58,7 @@ int run_preset(const std::string& file, const std::vector<std::string>& sets, co
     std::cerr << format_problems(r.problems);
     return kExitBadInput;
   }
+  std::cerr << format_warnings(r.warnings);
   RunOutcome outcome;
   try {
     outcome = run_case(*r.preset, options);
@@ -93,6 +95,7 @@ int compare_preset(const CompareRequest& request, const CompareOptions& options)
     std::cerr << format_problems(planned.problems);
     return kExitBadInput;
   }
+  std::cerr << format_warnings(planned.warnings);
   CompareOutcome outcome;
   try {
     outcome = run_compare(*planned.plan, options);

@@ -554,6 +554,8 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
   result.problems.insert(result.problems.end(), found.begin(), found.end());
 
   if (result.problems.empty()) {
+    for (const solver::SpecProblem& w : solver::fill_warnings(preset.spec))
+      result.warnings.push_back({file, w.path, w.expected, w.found});
     preset.resolved = reader.resolved();
     result.preset = std::move(preset);
   }

@@ -35,6 +35,7 @@ struct Preset {
 struct LoadResult {
   std::optional<Preset> preset;   // set exactly when problems is empty
   std::vector<Problem> problems;  // in file order; --set ones name "--set" as their file
+  std::vector<Problem> warnings;  // with a preset only: where the run departs from the drawing
   bool ok() const { return preset.has_value(); }
 };
 

@@ -28,4 +28,11 @@ inline std::string format_problems(const std::vector<Problem>& problems) {
   return text;
 }
 
+/// The same for warnings, which do not stop a run: each line starts with "warning: ".
+inline std::string format_warnings(const std::vector<Problem>& warnings) {
+  std::string text;
+  for (const Problem& p : warnings) text += "warning: " + format_problem(p) + "\n";
+  return text;
+}
+
 }  // namespace overtop::app

@@ -101,6 +101,10 @@ std::vector<Vec2> layer_wall(const std::vector<Vec2>& points, int layers, Real d
   return remove_duplicates(pts, 0.5 * dr0);
 }
 
+long long whole_cells(Real length, Real dr0) {
+  return static_cast<long long>(std::floor(length / dr0 + 1e-9));
+}
+
 std::vector<Vec2> fill_fluid(const FluidSpec& block, Real dr0,
                              const std::function<bool(const Vec2&)>& keep) {
   Vec2 lo, hi;
@@ -115,12 +119,11 @@ std::vector<Vec2> fill_fluid(const FluidSpec& block, Real dr0,
     }
   }
   std::vector<Vec2> pts;
-  // Round so that a box of width k·dr0 holds exactly k columns.
-  const int nx = static_cast<int>(std::floor((hi[0] - lo[0]) / dr0 + 1e-9));
-  const int ny = static_cast<int>(std::floor((hi[1] - lo[1]) / dr0 + 1e-9));
-  for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) {
-      const Vec2 p = lo + Vec2((i + 0.5) * dr0, (j + 0.5) * dr0);
+  const long long nx = whole_cells(hi[0] - lo[0], dr0);
+  const long long ny = whole_cells(hi[1] - lo[1], dr0);
+  for (long long j = 0; j < ny; ++j)
+    for (long long i = 0; i < nx; ++i) {
+      const Vec2 p = lo + Vec2((static_cast<Real>(i) + 0.5) * dr0, (static_cast<Real>(j) + 0.5) * dr0);
       if (!block.box && !inside_polygon(p, block.polygon)) continue;
       if (keep(p)) pts.push_back(p);
     }

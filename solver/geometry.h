@@ -21,6 +21,10 @@ bool inside_polygon(const Vec2& p, const std::vector<Vec2>& polygon);
 // (closer than dr0/2) removed. Sloping walls get rows parallel to the slope.
 std::vector<Vec2> layer_wall(const std::vector<Vec2>& points, int layers, Real dr0);
 
+// Whole lattice cells of size dr0 along a fluid block's side of this length: a block k·dr0 long
+// holds exactly k (rounding tolerated); any remainder stays empty.
+long long whole_cells(Real length, Real dr0);
+
 // Lattice points (i + ½)·dr0 inside a fluid block for which `keep` is true.
 std::vector<Vec2> fill_fluid(const FluidSpec& block, Real dr0,
                              const std::function<bool(const Vec2&)>& keep);

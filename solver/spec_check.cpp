@@ -119,9 +119,8 @@ std::optional<std::string> wall_hit(const Block& block, const Vec2& a, const Vec
   const Vec2 along = (b - a) / length;
   const Vec2 right(along.y(), -along.x());
   Bounds box = bounds(block.outline);
-  // Same column and row counts as fill_fluid.
-  const long long nx = static_cast<long long>(std::floor((box.hi.x() - box.lo.x()) / dr0 + 1e-9));
-  const long long ny = static_cast<long long>(std::floor((box.hi.y() - box.lo.y()) / dr0 + 1e-9));
+  const long long nx = whole_cells(box.hi.x() - box.lo.x(), dr0);
+  const long long ny = whole_cells(box.hi.y() - box.lo.y(), dr0);
   const Vec2 lo = a.cwiseMin(b).array() - band;
   const Vec2 hi = a.cwiseMax(b).array() + band;
   auto first = [dr0](Real from, Real origin) {
@@ -592,5 +591,36 @@ double estimated_particle_count(const CaseSpec& spec) {
 }
 
 std::vector<SpecProblem> check(const CaseSpec& spec) { return Checker(spec).run(); }
+
+std::vector<SpecProblem> fill_warnings(const CaseSpec& spec) {
+  std::vector<SpecProblem> warnings;
+  const Real dr0 = spec.dr0;
+  auto g4 = [](Real x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", x);
+    return std::string(text);
+  };
+  auto side = [&](Real length, const std::string& path, const char* what, const char* rows, const char* effect) {
+    const long long cells = whole_cells(length, dr0);
+    const Real shortfall = length - static_cast<Real>(cells) * dr0;
+    if (shortfall <= 1e-6 * dr0 || cells < 1) return;
+    warnings.push_back(
+        {path, std::string("a ") + what + " that is a whole number of dr0 = " + num(dr0) + " m (blocks fill whole " +
+                   rows + ")",
+         num(length) + " m, " + g4(length / dr0) + " " + rows + ": the fluid fills " + g4(cells * dr0) + " m, " +
+             g4(shortfall) + " m short" + effect + "; dr0 = " + g4(length / static_cast<Real>(cells + 1)) + " or " +
+             g4(length / static_cast<Real>(cells)) + " fills it"});
+  };
+  for (std::size_t i = 0; i < spec.fluid.size(); ++i) {
+    const FluidSpec& f = spec.fluid[i];
+    const std::string path = index_path("/fluid", i) + (f.box ? "/box" : "/polygon");
+    const Bounds b = f.box ? Bounds{f.box->min, f.box->max} : bounds(f.polygon);
+    side(b.hi.y() - b.lo.y(), path, "height", "rows",
+         ", so the water starts that much below its still level and wave gauges read that much low");
+    // A polygon's width often ends on a slope, where the short column is cut away anyway.
+    if (f.box) side(b.hi.x() - b.lo.x(), path, "width", "columns", "");
+  }
+  return warnings;
+}
 
 }  // namespace overtop::solver

@@ -33,4 +33,10 @@ double estimated_particle_count(const CaseSpec& spec);
 /// so fluid may touch a wall but no lattice point may lie closer than dr0/2 to it.
 std::vector<SpecProblem> check(const CaseSpec& spec);
 
+/// What would not stop a run but makes it differ from the preset's drawing, for a spec that
+/// passed check(): a fluid block whose height (or a box's width) is not a whole number of dr0
+/// is filled short by the remainder, which shifts the still water level a refinement meant
+/// to keep. Each says which spacings near dr0 would fill the block exactly.
+std::vector<SpecProblem> fill_warnings(const CaseSpec& spec);
+
 }  // namespace overtop::solver

@@ -84,6 +84,25 @@ TEST(PresetCheck, FluidTouchingWallsIsFine) {
   EXPECT_TRUE(load_patched({{"fluid", {{{"polygon", {{0, 0}, {0.6, 0}, {0.6, 0.1}, {0, 0.2}}}}}}}).ok());
 }
 
+TEST(PresetCheck, FluidNotAWholeNumberOfRowsRunsWithAWarning) {
+  // 0.3 m at dr0 = 0.007 is 42.86 rows: 42 rows fill 0.294 m. The box's 0.2 m width is 28.57
+  // columns; a polygon's width is not checked (it often ends on a slope).
+  LoadResult r = load_patched({{"dr0", 0.007}});
+  ASSERT_TRUE(r.ok()) << format_problems(r.problems);
+  EXPECT_EQ(format_warnings(r.warnings),
+            "warning: cases/x.json: /fluid/0/box: expected a height that is a whole number of dr0 = 0.007 m "
+            "(blocks fill whole rows), found 0.3 m, 42.86 rows: the fluid fills 0.294 m, 0.006 m short, so the "
+            "water starts that much below its still level and wave gauges read that much low; dr0 = 0.006977 or "
+            "0.007143 fills it\n"
+            "warning: cases/x.json: /fluid/0/box: expected a width that is a whole number of dr0 = 0.007 m "
+            "(blocks fill whole columns), found 0.2 m, 28.57 columns: the fluid fills 0.196 m, 0.004 m short; "
+            "dr0 = 0.006897 or 0.007143 fills it\n");
+  LoadResult polygon = load_patched({{"dr0", 0.007}, {"fluid", {{{"polygon", {{0, 0}, {0.2, 0}, {0.2, 0.294}, {0, 0.294}}}}}}});
+  ASSERT_TRUE(polygon.ok()) << format_problems(polygon.problems);
+  EXPECT_EQ(format_warnings(polygon.warnings), "");
+  EXPECT_EQ(format_warnings(load_patched({}).warnings), "");
+}
+
 TEST(PresetCheck, ProbeOutsideDomain) {
   EXPECT_EQ(problems({{"probes", {{{"name", "p"}, {"type", "pressure"}, {"position", {1, 0.1}}}}}}),
             "cases/x.json: /probes/0/position: expected a point inside the domain [-0.05, -0.05] to "

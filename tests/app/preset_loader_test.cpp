@@ -307,6 +307,8 @@ TEST(PresetLoader, EveryShippedCaseLoads) {
     if (entry.path().extension() != ".json") continue;
     LoadResult result = load_preset(entry.path(), {});
     EXPECT_TRUE(result.ok()) << format_problems(result.problems);
+    // Each is drawn in whole rows of its dr0, so it starts at the still level it names.
+    EXPECT_EQ(format_warnings(result.warnings), "") << entry.path();
     ++count;
   }
   EXPECT_GT(count, 0);
