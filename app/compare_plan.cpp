@@ -214,7 +214,6 @@ ComparePlanResult plan_compare(const CompareRequest& request) {
     sets.insert(sets.end(), no_frames.begin(), no_frames.end());
     LoadResult loaded = load_preset(request.preset_file, sets);
     if (!loaded.ok()) {
-      // The same problem for several members (a bad key swept) is reported once.
       for (Problem& p : loaded.problems) add_once(result.problems, std::move(p));
       continue;
     }
