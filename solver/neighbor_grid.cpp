@@ -61,7 +61,23 @@ void NeighborGrid::build_lists(const std::vector<Vec2>& x, Real radius) {
     }
     if (first < n) std::copy(mine.begin(), mine.end(), list_.begin() + list_start_[static_cast<std::size_t>(first)]);
   }
+  listed_at_ = x;
+  list_radius_ = radius;
   has_lists_ = true;
+}
+
+bool NeighborGrid::lists_cover(const std::vector<Vec2>& positions, Real support) const {
+  if (!has_lists_ || positions.size() != listed_at_.size()) return false;
+  const Real half_skin = 0.5 * (list_radius_ - support);
+  if (half_skin <= 0.0) return false;
+  const Index n = static_cast<Index>(positions.size());
+  Real moved2 = 0.0;  // a max: the same whatever the thread count
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    moved2 = std::max(moved2, (positions[ui] - listed_at_[ui]).squaredNorm());
+  }
+  return moved2 < half_skin * half_skin;
 }
 
 }  // namespace overtop::solver

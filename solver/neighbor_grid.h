@@ -40,9 +40,13 @@ class NeighborGrid {
   Real cell_size() const { return cell_; }
 
   // Verlet-style lists: for each (sorted) particle, the particles within `radius`, in the
-  // candidate order above. Built once per step with a radius a little larger than the support,
-  // so the lists stay complete while particles move during the step.
+  // candidate order above. Built with a radius a little larger than the support, so the lists
+  // stay complete while particles move, for a step or several (lists_cover).
   void build_lists(const std::vector<Vec2>& sorted_positions, Real radius);
+  // True while the lists hold every pair of `positions` closer than `support`: they were built
+  // for these particles and none has moved half the skin (radius - support) since. A pair that
+  // close now was closer than support + skin = radius then.
+  bool lists_cover(const std::vector<Vec2>& positions, Real support) const;
   // build() drops the lists; a scheme that does not build them walks the cells instead.
   bool has_lists() const { return has_lists_; }
   template <class F>
@@ -65,6 +69,8 @@ class NeighborGrid {
   // neighbours each stays far below 2^32, and the offsets are 4 of the bytes every particle costs.
   std::vector<std::uint32_t> list_start_;
   std::vector<Index> list_;
+  std::vector<Vec2> listed_at_;  // the positions the lists were built for
+  Real list_radius_ = 0.0;
   std::vector<std::vector<Index>> thread_lists_;  // build_lists' per-thread buffers, kept for reuse
   bool has_lists_ = false;
 };

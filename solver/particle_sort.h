@@ -1,5 +1,5 @@
 #pragma once
-// The per-step reorder: bin by cell, permute every particle field into cell order.
+// The reorder before a step: bin by cell, permute every particle field into cell order.
 #include "neighbor_grid.h"
 #include "particles.h"
 
@@ -7,7 +7,7 @@ namespace overtop::solver {
 
 struct GridBounds {
   Vec2 lo, hi;
-  Real cell;  // a little more than the support, so bins stay valid over a whole step
+  Real cell;  // a little more than the support, so bins and lists stay valid while particles move a little
 };
 
 // Bounds covering the domain and every wall particle, plus one cell.

@@ -128,9 +128,20 @@ void WcsphScheme::compute_rates(Particles& p) {
   }
 }
 
+// With lists, the particles are sorted and the lists rebuilt only when they may miss a pair
+// (NeighborGrid::lists_cover), checked before each evaluation, the symplectic mid-point included.
+// A rebuild cost a sixth of a wave step; the fastest particle sets how many steps one lasts (on
+// the 1 cm Grilli run, 27 at the median and 5 at the least). An evaluation visits the same pairs
+// as with lists rebuilt every step, perhaps in another order. The cell walk needs current bins:
+// those runs sort every step.
+void WcsphScheme::refresh_neighbours(Particles& p) {
+  if (lists_ == NeighbourLists::Build && grid_.lists_cover(p.position, ctx_.kernel.support())) return;
+  sort_particles(p, grid_, bounds_, lists_);
+}
+
 void WcsphScheme::update_output_fields(State& state) {
   if (!has_output_only_fields(viscosity_)) return;
-  sort_particles(state.particles, grid_, bounds_, lists_);
+  refresh_neighbours(state.particles);
   solver::update_output_fields(state.particles, grid_, ctx_, viscosity_);
 }
 
@@ -152,7 +163,7 @@ StepReport WcsphScheme::step(State& state) {
 // mid-point, then the corrector. Two force evaluations per step.
 void WcsphScheme::symplectic_step(State& state) {
   Particles& p = state.particles;
-  sort_particles(p, grid_, bounds_, lists_);
+  refresh_neighbours(p);
   const Real dt = next_dt(evaluate(p));
   const Index n = static_cast<Index>(p.size());
   const Real half = 0.5 * dt;
@@ -167,6 +178,7 @@ void WcsphScheme::symplectic_step(State& state) {
     p.velocity[ui] += half * p.acceleration[ui];
     p.density[ui] += half * p.density_rate[ui];
   }
+  if (lists_ == NeighbourLists::Build) refresh_neighbours(p);
   evaluate(p);
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -186,7 +198,7 @@ void WcsphScheme::symplectic_step(State& state) {
 // with a plain Euler step every `verlet_euler_every` steps to keep the two sequences together.
 void WcsphScheme::verlet_step(State& state) {
   Particles& p = state.particles;
-  sort_particles(p, grid_, bounds_, lists_);
+  refresh_neighbours(p);
   const Real dt = next_dt(evaluate(p));
   const bool euler = state.step % std::max(1, solver_.verlet_euler_every) == 0;
   const Index n = static_cast<Index>(p.size());

@@ -20,6 +20,8 @@ class WcsphScheme final : public Scheme {
   const SphContext& context() const { return ctx_; }
 
  private:
+  // Sorts and bins the particles (and rebuilds the lists) unless the lists still cover the pairs.
+  void refresh_neighbours(Particles& p);
   // Everything that depends on the current positions: fields, then dρ/dt and du/dt.
   FlowExtremes evaluate(Particles& p);
   void compute_rates(Particles& p);

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -112,4 +113,50 @@ TEST(NeighborGrid, CellWalkMatchesListsAfterSmallMoves) {
     pairs += a.size();
   }
   EXPECT_GT(pairs, 20 * p.size());  // the test sees real neighbourhoods
+}
+
+// WCSPH keeps its lists over several steps while lists_cover holds: until then every pair
+// closer than the support must be in them, and a move of half the skin must end it.
+TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<Real> u(0.0, 1.0);
+  Particles p;
+  for (int k = 0; k < 3000; ++k)
+    p.add(Vec2(u(rng) * 0.5, u(rng) * 0.25), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+  const Real support = 0.02;
+  const GridBounds bounds = grid_bounds(p, Vec2(0, 0), Vec2(0.5, 0.25), support);
+  const Real half_skin = 0.5 * (bounds.cell - support);
+  NeighborGrid grid;
+  sort_particles(p, grid, bounds, NeighbourLists::Build);
+  ASSERT_TRUE(grid.lists_cover(p.position, support));
+
+  // Every particle moves 0.99 of half the skin, in a random direction: pairs moving head-on
+  // close by almost the whole skin, the worst case the lists must still hold.
+  const std::vector<Vec2> built = p.position;
+  std::uniform_real_distribution<Real> angle(0.0, 2.0 * 3.141592653589793);
+  for (auto& x : p.position) {
+    const Real a = angle(rng);
+    x += 0.99 * half_skin * Vec2(std::cos(a), std::sin(a));
+  }
+  ASSERT_TRUE(grid.lists_cover(p.position, support));
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::set<Index> listed, brute;
+    grid.for_each_listed(static_cast<Index>(i), [&](Index j) { listed.insert(j); });
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if (j != i && (p.position[j] - p.position[i]).norm() < support) brute.insert(static_cast<Index>(j));
+    ASSERT_TRUE(std::includes(listed.begin(), listed.end(), brute.begin(), brute.end())) << "particle " << i;
+    pairs += brute.size();
+  }
+  EXPECT_GT(pairs, 20 * p.size());  // real neighbourhoods
+
+  // One particle past half the skin, or a particle fewer, and the lists no longer cover.
+  std::vector<Vec2> one_far = built;
+  one_far[1234] += Vec2(1.01 * half_skin, 0.0);
+  EXPECT_FALSE(grid.lists_cover(one_far, support));
+  std::vector<Vec2> fewer(built.begin(), built.end() - 1);
+  EXPECT_FALSE(grid.lists_cover(fewer, support));
+  // A new build drops them.
+  grid.build(built, bounds.lo, bounds.hi, bounds.cell);
+  EXPECT_FALSE(grid.lists_cover(built, support));
 }
