@@ -42,9 +42,13 @@ TEST(WavesValidation, RegularWavesOverTwoWavelengths) {
   }
 }
 
+// At dr0 = 0.1/28 m (d/dr0 = 28, Hm0/dr0 = 2.8), finer than the preset's 5 mm: there the short
+// components lose height on the way to the gauge and Hm0 reads 12.5 % low (tests/validation/
+// README.md). 28 whole rows fill the 0.1 m depth, so the water stands at the paddle's design depth.
 TEST(WavesValidation, JonswapHm0AndTpAtAGauge) {
   const double hm0 = 0.01, tp = 0.6;
-  const auto dir = run_preset("irregular_waves.json", {"output.fps=50"}, "validation_jonswap");
+  const auto dir =
+      run_preset("irregular_waves.json", {"dr0=0.0035714285714285718", "output.fps=50"}, "validation_jonswap");
   const Table g = read_csv(dir / "probes" / "g2.csv");
   // One repeat period of the synthesised sea (components on multiples of fp/10), after the
   // two-period ramp and the travel to the gauge at the group speed of the shortest waves kept.
