@@ -13,6 +13,20 @@
 
 using namespace overtop::solver;
 
+namespace {
+
+// `count` fluid particles scattered uniformly over a 0.5 m × 0.25 m box.
+Particles random_fluid(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<Real> u(0.0, 1.0);
+  Particles p;
+  for (int k = 0; k < count; ++k)
+    p.add(Vec2(u(rng) * 0.5, u(rng) * 0.25), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+  return p;
+}
+
+}  // namespace
+
 TEST(NeighborGrid, MatchesBruteForceAfterSort) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<Real> u(0.0, 1.0);
@@ -49,11 +63,7 @@ TEST(NeighborGrid, OrderIsStableForEqualCells) {
 // Each thread fills its own block's lists and the blocks are joined in thread order: the lists
 // must be the same with 1, 2 and 3 threads (3 does not divide the particle count).
 TEST(NeighborGrid, ListsAreTheSameWhateverTheThreadCount) {
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<Real> u(0.0, 1.0);
-  Particles p;
-  for (int k = 0; k < 3001; ++k)
-    p.add(Vec2(u(rng) * 0.5, u(rng) * 0.25), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+  const Particles p = random_fluid(3001, 5);
   const GridBounds bounds = grid_bounds(p, Vec2(0, 0), Vec2(0.5, 0.25), 0.02);
   auto lists_with = [&](int threads) {
     const int before = omp_get_max_threads();
@@ -79,10 +89,7 @@ TEST(NeighborGrid, ListsAreTheSameWhateverTheThreadCount) {
 // the same neighbours in the same order, also after the particles moved within the step.
 TEST(NeighborGrid, CellWalkMatchesListsAfterSmallMoves) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<Real> u(0.0, 1.0);
-  Particles p;
-  for (int k = 0; k < 4000; ++k)  // about 40 neighbours each
-    p.add(Vec2(u(rng) * 0.5, u(rng) * 0.25), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+  Particles p = random_fluid(4000, 11);  // about 40 neighbours each
   const SphContext ctx{Kernel(KernelKind::WendlandC2, 0.01), EquationOfState(1000.0, 20.0),
                        Vec2(0.0, -9.81), 0.007, 1e-6, 0.02 * 0.02};
   const GridBounds bounds = grid_bounds(p, Vec2(0, 0), Vec2(0.5, 0.25), 0.02);
@@ -119,10 +126,7 @@ TEST(NeighborGrid, CellWalkMatchesListsAfterSmallMoves) {
 // closer than the support must be in them, and a move of half the skin must end it.
 TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
   std::mt19937 rng(3);
-  std::uniform_real_distribution<Real> u(0.0, 1.0);
-  Particles p;
-  for (int k = 0; k < 3000; ++k)
-    p.add(Vec2(u(rng) * 0.5, u(rng) * 0.25), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+  Particles p = random_fluid(3000, 3);
   const Real support = 0.02;
   const GridBounds bounds = grid_bounds(p, Vec2(0, 0), Vec2(0.5, 0.25), support);
   const Real half_skin = 0.5 * (bounds.cell - support);
