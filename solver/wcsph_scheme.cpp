@@ -130,7 +130,7 @@ void WcsphScheme::compute_rates(Particles& p) {
 
 // With lists, the particles are sorted and the lists rebuilt only when they may miss a pair
 // (NeighborGrid::lists_cover), checked before each evaluation, the symplectic mid-point included.
-// A rebuild cost a sixth of a wave step; the fastest particle sets how many steps one lasts (on
+// A rebuild cost a fifth of a wave step; the fastest particle sets how many steps one lasts (on
 // the 1 cm Grilli run, 27 at the median and 5 at the least). An evaluation visits the same pairs
 // as with lists rebuilt every step, perhaps in another order. The cell walk needs current bins:
 // those runs sort every step.
