@@ -20,7 +20,10 @@ function(overtop_test_folder folder label)
     OVERTOP_REFERENCE_DIR="${OVERTOP_REFERENCE_DIR}"
     OVERTOP_BINARY="$<TARGET_FILE:overtop>"
     OVERTOP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${folder}-output")
-  gtest_discover_tests(${exe} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  # Most tests run the solver in-process, with the renderer's llvmpipe and x264 beside it:
+  # idle OpenMP threads must sleep there as they do in `overtop` (app/main.cpp).
+  gtest_discover_tests(${exe} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=passive
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 overtop_test_folder(unit unit overtop_solver)
