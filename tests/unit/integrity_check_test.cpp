@@ -1,0 +1,56 @@
+// Fluid out of the domain: through an open side it is removed and counted; through a closed side
+// it fails the run, but only once it is more than half a spacing past the side (fluid may touch
+// a wall drawn on it).
+#include "solver/integrity_check.h"
+
+#include <gtest/gtest.h>
+
+#include "solver/case_builder.h"
+
+using namespace overtop::solver;
+
+namespace {
+
+CaseSpec block_in_a_box(bool open_top) {
+  CaseSpec c;
+  c.dr0 = 0.01;
+  c.domain = Box{Vec2(0, 0), Vec2(1, 1)};
+  c.fluid.push_back(FluidSpec{std::nullopt, {Vec2(0.1, 0.1), Vec2(0.3, 0.1), Vec2(0.3, 0.3), Vec2(0.1, 0.3)}});
+  c.open_sides.top = open_top;
+  return c;
+}
+
+}  // namespace
+
+TEST(IntegrityCheck, FluidPastAnOpenTopIsRemovedAndCounted) {
+  const CaseSpec c = block_in_a_box(true);
+  State s = build_initial_state(c);
+  s.last_dt = 1e-4;
+  const std::size_t n = s.particles.size();
+  ASSERT_GT(n, 2u);
+  ASSERT_TRUE(is_fluid(s.particles.kind[0]));
+  const IntegrityCheck check(c, 1e-4);
+  s.particles.position[0] = Vec2(0.5, 1.0 + 1e-6);
+  EXPECT_TRUE(check.check(s).ok());
+  EXPECT_EQ(s.particles.size(), n - 1);
+  EXPECT_EQ(s.removed, 1);
+  // The others stay.
+  EXPECT_TRUE(check.check(s).ok());
+  EXPECT_EQ(s.particles.size(), n - 1);
+}
+
+TEST(IntegrityCheck, FluidPastAClosedTopFailsTheRunOnlyBeyondHalfASpacing) {
+  const CaseSpec c = block_in_a_box(false);
+  State s = build_initial_state(c);
+  s.last_dt = 1e-4;
+  const std::size_t n = s.particles.size();
+  const IntegrityCheck check(c, 1e-4);
+  s.particles.position[0] = Vec2(0.5, 1.0 + 0.4 * c.dr0);
+  EXPECT_TRUE(check.check(s).ok());
+  EXPECT_EQ(s.particles.size(), n);
+  s.particles.position[0] = Vec2(0.5, 1.0 + 0.6 * c.dr0);
+  const StepReport r = check.check(s);
+  EXPECT_EQ(r.status, StepStatus::LeftDomain);
+  EXPECT_NE(r.message.find("closed side"), std::string::npos) << r.message;
+  EXPECT_EQ(s.removed, 0);
+}
