@@ -138,6 +138,7 @@ class Session {
   PhysicsEdits edits_;
   std::array<char, 1024> path_buf_{};
   std::string error_;
+  std::string warnings_;  // the loaded preset's, as `run` prints them (e.g. a block short of whole rows)
   std::string notice_;
 
   // What is drawn (render thread only; applied live).
@@ -204,6 +205,10 @@ std::optional<Preset> Session::load(const std::vector<std::string>& extra) {
     error_ = format_problems(r.problems);
     return std::nullopt;
   }
+  // As `run` prints them, but once per change: a restart reloads the same preset.
+  std::string warnings = format_warnings(r.warnings);
+  if (warnings != warnings_) std::fprintf(stderr, "%s", warnings.c_str());
+  warnings_ = std::move(warnings);
   return std::move(r.preset);
 }
 
@@ -385,6 +390,11 @@ void Session::panel_case() {
   if (!error_.empty()) {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", error_.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (!warnings_.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.35f, 1.0f), "%s", warnings_.c_str());
     ImGui::PopTextWrapPos();
   }
 }

@@ -37,6 +37,15 @@ void ensure_passive_openmp(char** argv) {
   execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
 }
 
+int exit_code(RunStatus status) {
+  switch (status) {
+    case RunStatus::Completed: return 0;
+    case RunStatus::Interrupted: return kExitInterrupted;
+    case RunStatus::Failed: return kExitFailed;
+  }
+  return kExitFailed;
+}
+
 int check_presets(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
   int bad = 0;
   for (const std::string& f : files) {
@@ -72,21 +81,7 @@ int run_preset(const std::string& file, const std::vector<std::string>& sets, co
   if (!options.quiet || outcome.status != RunStatus::Completed)
     std::cerr << "overtop: " << status_name(outcome.status) << (outcome.message.empty() ? "" : ": ")
               << outcome.message << "; results in " << outcome.folder.string() << "\n";
-  switch (outcome.status) {
-    case RunStatus::Completed: return 0;
-    case RunStatus::Interrupted: return kExitInterrupted;
-    case RunStatus::Failed: return kExitFailed;
-  }
-  return kExitFailed;
-}
-
-int exit_code(RunStatus status) {
-  switch (status) {
-    case RunStatus::Completed: return 0;
-    case RunStatus::Interrupted: return kExitInterrupted;
-    case RunStatus::Failed: return kExitFailed;
-  }
-  return kExitFailed;
+  return exit_code(outcome.status);
 }
 
 int compare_preset(const CompareRequest& request, const CompareOptions& options) {

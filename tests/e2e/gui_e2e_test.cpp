@@ -138,6 +138,35 @@ TEST(GuiE2e, ScriptedSessionTogglesSurfaceViscosityAndScreenshotsShowPanelsAndPa
   EXPECT_LT(scene_dark, kHeight / 4);
 }
 
+// A spacing that leaves the water short of its still level is run, as `run` runs it, with the
+// loader's warning: printed once (the restart reloads the same preset) and shown on the panel.
+TEST(GuiE2e, FillWarningOfANewSpacingIsPrintedOnce) {
+  if (!have_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  const fs::path dir = scratch_dir("gui_fill_warning");
+  fs::create_directories(dir);
+  {
+    std::ofstream script(dir / "session.txt");
+    script << "open " << kSource << "/cases/still_water.json\n"
+           << "wait 0.02\n"
+           << "dr0 0.04   # 0.3 m deep: 7.5 rows, so 7 rows fill 0.28 m (0.6 m wide: 15 whole columns)\n"
+           << "wait 0.02\n"
+           << "quit\n";
+  }
+  const std::string cmd = "cd " + quoted(dir.string()) + " && xvfb-run -a -s '-screen 0 1024x768x24' " +
+                          quoted(OVERTOP_BINARY) + " gui --script session.txt --set dr0=0.03 --width " +
+                          std::to_string(kWidth) + " --height " + std::to_string(kHeight) + " > gui.log 2>&1";
+  const int status = std::system(cmd.c_str());
+  const std::string log = read_text(dir / "gui.log");
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  ASSERT_EQ(WEXITSTATUS(status), 0) << log;
+  const std::string warning = "warning: ";
+  const std::size_t first = log.find(warning);
+  ASSERT_NE(first, std::string::npos) << log;
+  EXPECT_NE(log.find("/fluid/0/box", first), std::string::npos) << log;
+  EXPECT_NE(log.find("rows", first), std::string::npos) << log;
+  EXPECT_EQ(log.find(warning, first + 1), std::string::npos) << "printed more than once:\n" << log;
+}
+
 TEST(GuiE2e, WithoutDisplaySaysSoInOneLineAndExitsThree) {
   const fs::path dir = scratch_dir("gui_no_display");
   fs::create_directories(dir);
