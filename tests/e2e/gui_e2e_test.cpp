@@ -60,6 +60,22 @@ std::string video_size(const fs::path& mp4) {
                         quoted(mp4.string()));
 }
 
+// `overtop gui --script session.txt ARGS` in `dir` under xvfb-run, at kWidth × kHeight; the
+// exit status and what it printed (dir/gui.log).
+struct GuiRun {
+  int status = -1;
+  std::string log;
+};
+GuiRun run_gui_script(const fs::path& dir, const std::string& args) {
+  const std::string cmd = "cd " + quoted(dir.string()) + " && xvfb-run -a -s '-screen 0 1024x768x24' " +
+                          quoted(OVERTOP_BINARY) + " gui --script session.txt " + args + " --width " +
+                          std::to_string(kWidth) + " --height " + std::to_string(kHeight) + " > gui.log 2>&1";
+  GuiRun run;
+  run.status = std::system(cmd.c_str());
+  run.log = read_text(dir / "gui.log");
+  return run;
+}
+
 }  // namespace
 
 TEST(GuiE2e, ScriptedSessionTogglesSurfaceViscosityAndScreenshotsShowPanelsAndParticles) {
@@ -81,12 +97,7 @@ TEST(GuiE2e, ScriptedSessionTogglesSurfaceViscosityAndScreenshotsShowPanelsAndPa
            << "quit\n";
   }
   // Tiny tank (dr0 = 2 cm: about 450 fluid particles) so that the session takes seconds.
-  const std::string cmd = "cd " + quoted(dir.string()) + " && xvfb-run -a -s '-screen 0 1024x768x24' " +
-                          quoted(OVERTOP_BINARY) + " gui --script session.txt --set dr0=0.02 --set duration=0.6" +
-                          " --width " + std::to_string(kWidth) + " --height " + std::to_string(kHeight) +
-                          " > gui.log 2>&1";
-  const int status = std::system(cmd.c_str());
-  const std::string log = read_text(dir / "gui.log");
+  const auto [status, log] = run_gui_script(dir, "--set dr0=0.02 --set duration=0.6");
   ASSERT_TRUE(WIFEXITED(status)) << log;
   ASSERT_EQ(WEXITSTATUS(status), 0) << log;
   ASSERT_TRUE(fs::exists(on_png)) << log;
@@ -152,11 +163,7 @@ TEST(GuiE2e, FillWarningOfANewSpacingIsPrintedOnce) {
            << "wait 0.02\n"
            << "quit\n";
   }
-  const std::string cmd = "cd " + quoted(dir.string()) + " && xvfb-run -a -s '-screen 0 1024x768x24' " +
-                          quoted(OVERTOP_BINARY) + " gui --script session.txt --set dr0=0.03 --width " +
-                          std::to_string(kWidth) + " --height " + std::to_string(kHeight) + " > gui.log 2>&1";
-  const int status = std::system(cmd.c_str());
-  const std::string log = read_text(dir / "gui.log");
+  const auto [status, log] = run_gui_script(dir, "--set dr0=0.03");
   ASSERT_TRUE(WIFEXITED(status)) << log;
   ASSERT_EQ(WEXITSTATUS(status), 0) << log;
   const std::string warning = "warning: ";
