@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages Overtop builds and tests with; skips what is present.
 set -euo pipefail
+# A fresh Debian 12 lacks two that no listed package depends on (apt skips Recommends here):
+# libxrandr-dev for GLFW's X11 header, python3-numpy for VTK's numpy_support in the VTK checks.
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev
   libosmesa6-dev mesa-common-dev libimgui-dev libstb-dev libglfw3-dev libx11-dev libxrandr-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
-  ffmpeg python3-vtk9 xvfb
+  ffmpeg python3-vtk9 python3-numpy xvfb
 )
 missing=()
 for p in "${packages[@]}"; do
