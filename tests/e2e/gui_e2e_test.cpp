@@ -150,7 +150,8 @@ TEST(GuiE2e, ScriptedSessionTogglesSurfaceViscosityAndScreenshotsShowPanelsAndPa
 }
 
 // A spacing that leaves the water short of its still level is run, as `run` runs it, with the
-// loader's warning: printed once (the restart reloads the same preset) and shown on the panel.
+// loader's warning printed once (the restart reloads the same preset). The panel's copy of it
+// is not read here.
 TEST(GuiE2e, FillWarningOfANewSpacingIsPrintedOnce) {
   if (!have_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
   const fs::path dir = scratch_dir("gui_fill_warning");
