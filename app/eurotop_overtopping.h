@@ -2,7 +2,7 @@
 // EurOtop (2018) mean overtopping discharge q (m³/s per m) for smooth slopes (eqs 5.10/5.11)
 // and plain vertical walls (eqs 7.1, 7.5, 7.7, 7.8), with the band the scatter of the fitted
 // coefficients gives. Empirical formulas for the report beside a run's measured q; nothing here
-// runs a simulation. Coefficients: ../shared/reference/eurotop2018_mean_overtopping_formulas.csv.
+// runs a simulation. Coefficients: tests/data/eurotop2018_mean_overtopping_formulas.csv.
 //
 // The formulas are fitted to irregular waves (spectral Hm0 and T_m-1,0 at the toe). For the
 // regular waves of this program's presets the convention is Hm0 = H (the regular wave height)

@@ -3,7 +3,7 @@
 // Saville (1955) and Saville & Caldwell (1953), as USACE's ACES (Leenknecht, Szuwalski &
 // Sherlock 1992, Technical Reference ch. 5) implements it, with the Ahrens & Titus (1985)
 // smooth-slope and Ahrens & McCartney (1975) rough-slope run-up ACES uses. An empirical formula
-// for the overtopping report; expressions: ../shared/reference/overtopping/weggel_aces_method.csv.
+// for the overtopping report; expressions: tests/data/weggel_aces_method.csv.
 //
 // Units: any consistent set (the ACES examples are in feet with g = 32.17 ft/s²); q comes out
 // in length²/time per unit width. The wind speed is in mph, as Weggel's wind factor is fitted.

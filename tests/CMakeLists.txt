@@ -2,9 +2,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(OVERTOP_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference" CACHE PATH
-    "Measured data for validation (shared/reference)")
-
 # One gtest executable per folder; every test in it carries that folder's label.
 function(overtop_test_folder folder label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -17,7 +14,6 @@ function(overtop_test_folder folder label)
                                        overtop_warnings overtop_sanitize)
   target_compile_definitions(${exe} PRIVATE
     OVERTOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    OVERTOP_REFERENCE_DIR="${OVERTOP_REFERENCE_DIR}"
     OVERTOP_BINARY="$<TARGET_FILE:overtop>"
     OVERTOP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/${folder}-output")
   # Most tests run the solver in-process, with the renderer's llvmpipe and x264 beside it:

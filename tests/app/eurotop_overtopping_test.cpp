@@ -1,5 +1,5 @@
 // EurOtop (2018) mean overtopping against the reference CSV
-// (../shared/reference/eurotop2018_mean_overtopping_formulas.csv): the coefficients, their σ
+// (tests/data/eurotop2018_mean_overtopping_formulas.csv): the coefficients, their σ
 // and design columns, and each equation's value against the CSV's formula text evaluated here
 // from the CSV's own numbers.
 #include "app/eurotop_overtopping.h"

@@ -1,5 +1,5 @@
 #pragma once
-// A reference CSV of ../shared/reference (one header line, quoted cells may hold commas, empty
+// A reference CSV of tests/data (one header line, quoted cells may hold commas, empty
 // cell = no value) as rows of cells keyed by header, for the empirical-formula tests.
 #include <fstream>
 #include <map>
@@ -30,7 +30,7 @@ inline std::vector<std::string> split_csv_line(const std::string& line) {
 }
 
 inline std::vector<CsvRow> read_reference_csv(const std::string& relative) {
-  const std::string path = std::string(OVERTOP_REFERENCE_DIR) + "/" + relative;
+  const std::string path = std::string(OVERTOP_SOURCE_DIR) + "/tests/data/" + relative;
   std::ifstream f(path);
   if (!f) throw std::runtime_error("cannot read " + path);
   std::string line;

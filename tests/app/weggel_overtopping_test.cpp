@@ -1,5 +1,5 @@
 // The SPM/Weggel method against every worked example of the ACES User's Guide, section 5-2
-// (../shared/reference/overtopping/weggel_aces_userguide_examples.csv). These are computed
+// (tests/data/weggel_aces_userguide_examples.csv). These are computed
 // examples, not measurements: they check the implementation of the formulas, not the physics.
 #include "app/weggel_overtopping.h"
 

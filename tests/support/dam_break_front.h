@@ -30,7 +30,7 @@ inline Front read_front(const std::filesystem::path& run_dir) {
 }
 
 inline Table martin_moyce() {
-  return read_csv(std::filesystem::path(OVERTOP_REFERENCE_DIR) / "dambreak_front_MM1952_n2-2_table_lethe.csv");
+  return read_csv(std::filesystem::path(OVERTOP_SOURCE_DIR) / "cases/data/dambreak_front_MM1952_n2-2_table_lethe.csv");
 }
 
 struct FrontErrors {

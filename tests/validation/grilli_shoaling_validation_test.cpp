@@ -1,5 +1,5 @@
 // Grilli et al. (1994, 1997): a solitary wave H0/h0 = 0.2 shoaling on a 1:34.7 slope, against the
-// digitised gauge records (tests/data, copied from shared/reference): with model and data times
+// digitised gauge records (tests/data, with their source in its README): with model and data times
 // aligned on the first gauge's peak (g1), the maximum elevations within 10 % at g1–g5 and within
 // 15 % at g7–g9, and the peaks' arrival within ±0.5 in t·sqrt(g/h0). Then the breaking wave
 // H0/h0 = 0.45 must break, and the run reports where. Validation label (dr0 = 1 cm, about an
