@@ -37,7 +37,7 @@ double need(const CsvRow& row, const std::string& column) {
 }
 
 TEST(WeggelAces, ReproducesEveryUserGuideExample) {
-  const std::vector<CsvRow> rows = test::read_reference_csv("overtopping/weggel_aces_userguide_examples.csv");
+  const std::vector<CsvRow> rows = test::read_reference_csv("weggel_aces_userguide_examples.csv");
   ASSERT_EQ(rows.size(), 8u);
   int checked_runup = 0, checked_q = 0;
   for (const CsvRow& row : rows) {

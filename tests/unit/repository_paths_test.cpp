@@ -51,7 +51,10 @@ std::vector<std::string> offending_lines(const fs::path& root) {
     std::string line;
     for (int n = 1; std::getline(in, line); ++n)
       for (const std::string& p : patterns)
-        if (line.find(p) != std::string::npos) found.push_back(rel.string() + ":" + std::to_string(n) + ": " + p);
+        if (line.find(p) != std::string::npos) {
+          found.push_back(rel.string() + ":" + std::to_string(n) + ": " + p);
+          break;  // one report per line
+        }
   }
   return found;
 }
