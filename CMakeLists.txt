@@ -37,6 +37,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
+add_subdirectory(coastal)
 add_subdirectory(solver)
 if(OVERTOP_BUILD_RENDER)
   add_subdirectory(render)

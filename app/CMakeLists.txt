@@ -1,12 +1,25 @@
-# The `overtop` executable. nlohmann-json and CLI11 live here only.
+# The `overtop` executable. nlohmann-json and CLI11 live here only. One folder per feature:
+# preset/ (JSON to specs, --set), run/ (the run pipeline), io/ (CSV, VTK), report/ (the
+# overtopping report), compare/, gui/ (its own target, below).
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 REQUIRED)
 
-file(GLOB OVERTOP_APP_SOURCES CONFIGURE_DEPENDS *.cpp)
-list(REMOVE_ITEM OVERTOP_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+set(OVERTOP_APP_SOURCES)
+foreach(folder preset run io report compare)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*.cpp)
+  list(APPEND OVERTOP_APP_SOURCES ${sources})
+endforeach()
+add_library(overtop_app STATIC ${OVERTOP_APP_SOURCES})
+target_include_directories(overtop_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(overtop_app PUBLIC overtop_solver overtop_coastal nlohmann_json::nlohmann_json
+                                  PRIVATE overtop_warnings overtop_sanitize)
+if(OVERTOP_BUILD_RENDER)
+  target_link_libraries(overtop_app PUBLIC overtop_render)
+  target_compile_definitions(overtop_app PUBLIC OVERTOP_HAS_RENDER=1)
+endif()
 
-# `overtop gui` (gui_*.cpp): a GLFW window with no GL context, frames put on screen with plain
-# X11, panels through Debian's libimgui. Never libGL: its gl* symbols clash with libOSMesa's.
+# `overtop gui`: a GLFW window with no GL context, frames put on screen with plain X11, panels
+# through Debian's libimgui. Never libGL: its gl* symbols clash with libOSMesa's.
 set(OVERTOP_GUI OFF)
 if(OVERTOP_BUILD_RENDER)
   find_package(PkgConfig REQUIRED)
@@ -17,23 +30,19 @@ if(OVERTOP_BUILD_RENDER)
     set(OVERTOP_GUI ON)
   endif()
 endif()
-if(NOT OVERTOP_GUI)
-  message(STATUS "overtop gui: off (needs libglfw3-dev, libx11-dev, libimgui-dev and the renderer)")
-  list(FILTER OVERTOP_APP_SOURCES EXCLUDE REGEX "/gui_[^/]*\\.cpp$")
-endif()
-add_library(overtop_app STATIC ${OVERTOP_APP_SOURCES})
-target_include_directories(overtop_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(overtop_app PUBLIC overtop_solver nlohmann_json::nlohmann_json
-                                  PRIVATE overtop_warnings overtop_sanitize)
-if(OVERTOP_BUILD_RENDER)
-  target_link_libraries(overtop_app PUBLIC overtop_render)
-  target_compile_definitions(overtop_app PUBLIC OVERTOP_HAS_RENDER=1)
-endif()
-
 if(OVERTOP_GUI)
-  target_link_libraries(overtop_app PRIVATE PkgConfig::GLFW3 PkgConfig::X11 PkgConfig::IMGUI)
-  target_compile_definitions(overtop_app PUBLIC OVERTOP_HAS_GUI=1)
+  file(GLOB OVERTOP_GUI_SOURCES CONFIGURE_DEPENDS gui/*.cpp)
+  add_library(overtop_gui STATIC ${OVERTOP_GUI_SOURCES})
+  target_link_libraries(overtop_gui PUBLIC overtop_app
+                                    PRIVATE PkgConfig::GLFW3 PkgConfig::X11 PkgConfig::IMGUI
+                                            overtop_warnings overtop_sanitize)
+  target_compile_definitions(overtop_gui PUBLIC OVERTOP_HAS_GUI=1)
+else()
+  message(STATUS "overtop gui: off (needs libglfw3-dev, libx11-dev, libimgui-dev and the renderer)")
 endif()
 
 add_executable(overtop main.cpp)
 target_link_libraries(overtop PRIVATE overtop_app CLI11::CLI11 overtop_warnings overtop_sanitize)
+if(OVERTOP_GUI)
+  target_link_libraries(overtop PRIVATE overtop_gui)
+endif()

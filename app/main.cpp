@@ -9,16 +9,16 @@
 #include <iostream>
 #include <string>
 
-#include "app/compare_plan.h"
-#include "app/compare_run.h"
+#include "app/compare/plan.h"
+#include "app/compare/run.h"
 #ifdef OVERTOP_HAS_GUI
-#include "app/gui_session.h"
-#include "app/gui_window.h"
+#include "app/gui/session.h"
+#include "app/gui/window.h"
 #endif
-#include "app/interrupt.h"
-#include "app/preset_loader.h"
-#include "app/run_case.h"
-#include "app/run_folder.h"
+#include "app/run/interrupt.h"
+#include "app/preset/preset_loader.h"
+#include "app/run/run_case.h"
+#include "app/run/run_folder.h"
 
 namespace {
 

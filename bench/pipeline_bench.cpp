@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "app/preset_loader.h"
+#include "app/preset/preset_loader.h"
 #include "render/default_range.h"
 #include "render/frame.h"
 #include "render/frame_renderer.h"

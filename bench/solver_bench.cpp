@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "app/preset_loader.h"
+#include "app/preset/preset_loader.h"
 #include "solver/simulation.h"
 
 namespace {

@@ -3,30 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coastal/linear_wave_theory.h"
 #include "probes/wave_gauge.h"
 
 namespace overtop::solver {
-
-Real wave_number(Real omega, Real depth, Real g) {
-  if (!(omega > 0.0 && depth > 0.0 && g > 0.0)) return 0.0;
-  const Real k_deep = omega * omega / g;
-  // Eckart's explicit estimate, then Newton on F(k) = g k tanh(kd) − ω².
-  Real k = k_deep / std::sqrt(std::tanh(k_deep * depth));
-  for (int it = 0; it < 50; ++it) {
-    const Real th = std::tanh(k * depth);
-    const Real f = g * k * th - omega * omega;
-    const Real df = g * th + g * k * depth * (1.0 - th * th);
-    const Real step = f / df;
-    k -= step;
-    if (std::abs(step) < 1e-14 * k) break;
-  }
-  return k;
-}
-
-Real wavelength(Real period, Real depth, Real g) {
-  if (!(period > 0.0)) return 0.0;
-  return 2.0 * kPi / wave_number(2.0 * kPi / period, depth, g);
-}
 
 Real piston_height_to_stroke(Real kd) {
   return 2.0 * (std::cosh(2.0 * kd) - 1.0) / (std::sinh(2.0 * kd) + 2.0 * kd);
@@ -46,7 +26,7 @@ PistonPaddle::PistonPaddle(const WaveSpec& spec, Real g) : spec_(spec), g_(g) {
     case WaveType::Regular: {
       period_ = spec.period;
       omega_ = 2.0 * kPi / spec.period;
-      k_ = wave_number(omega_, d, g);
+      k_ = coastal::wave_number(omega_, d, g);
       stroke_ = spec.height / piston_height_to_stroke(k_ * d);
       break;
     }
@@ -66,7 +46,7 @@ PistonPaddle::PistonPaddle(const WaveSpec& spec, Real g) : spec_(spec), g_(g) {
       components_ = jonswap_components(spec.height, spec.period, spec.gamma, spec.components,
                                        spec.f_min_over_fp, spec.f_max_over_fp, spec.seed);
       for (const WaveComponent& c : components_) {
-        const Real k = wave_number(2.0 * kPi * c.frequency, d, g);
+        const Real k = coastal::wave_number(2.0 * kPi * c.frequency, d, g);
         component_k_.push_back(k);
         component_stroke_.push_back(2.0 * c.amplitude / piston_height_to_stroke(k * d));
       }

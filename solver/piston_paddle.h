@@ -13,12 +13,6 @@
 
 namespace overtop::solver {
 
-/// Wave number k (1/m) of linear waves of angular frequency ω (rad/s) in depth d (m):
-/// ω² = g k tanh(k d), solved by Newton from the Eckart (1952) estimate.
-Real wave_number(Real omega, Real depth, Real g);
-/// Linear-theory wavelength (m) of period T (s) in depth d (m).
-Real wavelength(Real period, Real depth, Real g);
-
 /// Piston transfer function H/S (wave height over full stroke) of linear wavemaker theory
 /// (Biésel & Suquet 1951; Dean & Dalrymple 1991, eq. 6.21): H/S = 2 (cosh 2kd − 1)/(sinh 2kd + 2kd).
 /// Tends to kd in shallow water and to 2 in deep water.

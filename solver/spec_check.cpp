@@ -1,6 +1,7 @@
 #include "spec_check.h"
 
 #include "case_builder.h"
+#include "coastal/linear_wave_theory.h"
 #include "geometry.h"
 #include "piston_paddle.h"
 #include "probes/wave_gauge.h"
@@ -463,7 +464,7 @@ class Checker {
     // Waves the paddle cannot make: Miche's limit H/L = 0.142 tanh(kd) for regular waves, the
     // highest solitary wave H/d ≈ 0.78 (McCowan 1894).
     if (w.type == WaveType::Regular) {
-      const Real L = wavelength(w.period, w.depth, g);
+      const Real L = coastal::wavelength(w.period, w.depth, g);
       const Real limit = 0.142 * std::tanh(2.0 * kPi * w.depth / L) * L;
       if (w.height > limit)
         add("/waves/height", "a height below Miche's breaking limit 0.142 L tanh(kd) = " + approx(limit) +

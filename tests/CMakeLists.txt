@@ -2,6 +2,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Longest a single test of each label may run here (CTest TIMEOUT), well above its runs:
+# validation's Grilli test at dr0 = 1 cm took 2 h 41 min with two threads.
+set(OVERTOP_TIMEOUT_unit 120)
+set(OVERTOP_TIMEOUT_render 300)
+set(OVERTOP_TIMEOUT_e2e 600)
+set(OVERTOP_TIMEOUT_physics 900)
+set(OVERTOP_TIMEOUT_validation 21600)
+
 # One gtest executable per folder; every test in it carries that folder's label.
 function(overtop_test_folder folder label)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
@@ -19,11 +27,16 @@ function(overtop_test_folder folder label)
   # Most tests run the solver in-process, with the renderer's llvmpipe and x264 beside it:
   # idle OpenMP threads must sleep there as they do in `overtop` (app/main.cpp).
   gtest_discover_tests(${exe} PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=passive
-                       DISCOVERY_TIMEOUT 60)
+                       TIMEOUT ${OVERTOP_TIMEOUT_${label}} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+set(app_libraries overtop_app)
+if(TARGET overtop_gui)
+  list(APPEND app_libraries overtop_gui)
+endif()
 overtop_test_folder(unit unit overtop_solver)
-overtop_test_folder(app unit overtop_app)
+overtop_test_folder(coastal unit overtop_coastal)
+overtop_test_folder(app unit ${app_libraries})
 if(OVERTOP_BUILD_RENDER)
   overtop_test_folder(render render overtop_render)
 endif()

@@ -49,34 +49,4 @@ std::vector<Real> OvertoppingGate::sample(const State& state, const SphContext& 
   return {v, q};
 }
 
-namespace {
-
-// V at time s by linear interpolation between samples (clamped at the ends).
-Real volume_at(const std::vector<Real>& t, const std::vector<Real>& volume, Real s) {
-  if (s <= t.front()) return volume.front();
-  if (s >= t.back()) return volume.back();
-  const auto hi = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), s) - t.begin());
-  const std::size_t lo = hi - 1;
-  const Real span = t[hi] - t[lo];
-  const Real w = span > 0.0 ? (s - t[lo]) / span : 1.0;
-  return volume[lo] + w * (volume[hi] - volume[lo]);
-}
-
-}  // namespace
-
-OvertoppingRate overtopping_rate(const std::vector<Real>& t, const std::vector<Real>& volume, Real period,
-                                 Real window_start, Real window_end) {
-  OvertoppingRate rate{window_start, window_start, 0.0, 0.0, 0};
-  if (t.empty() || t.size() != volume.size() || !(period > 0.0)) return rate;
-  const Real end = std::min(window_end, t.back());
-  if (!(end > window_start)) return rate;
-  rate.waves = static_cast<int>(std::floor((end - window_start) / period + 1e-9));
-  if (rate.waves == 0) return rate;
-  rate.window_end = window_start + rate.waves * period;
-  const Real dv = volume_at(t, volume, rate.window_end) - volume_at(t, volume, window_start);
-  rate.volume_per_wave = dv / rate.waves;
-  rate.mean_discharge = dv / (rate.window_end - window_start);
-  return rate;
-}
-
 }  // namespace overtop::solver

@@ -36,20 +36,4 @@ class OvertoppingGate final : public Probe {
   Real last_volume_ = 0.0;
 };
 
-/// Overtopping over a steady window of a regular-wave run (issue 11).
-struct OvertoppingRate {
-  Real window_start, window_end;  // s, the window actually used (a whole number of periods)
-  Real volume_per_wave;           // m³/m
-  Real mean_discharge;            // m³/s per m
-  int waves;                      // whole periods in the window
-};
-
-/// Volume per wave and mean discharge from a cumulative gate series: V(t) is interpolated
-/// linearly in the samples at window_start and at window_start + n·period, n the number of whole
-/// periods that fit in [window_start, min(window_end, t.back())]; volume_per_wave = ΔV / n,
-/// mean_discharge = ΔV / (n·period). With n = 0 (or no samples in the window) both are 0 and
-/// waves is 0. `t` ascending, same length as `volume`.
-OvertoppingRate overtopping_rate(const std::vector<Real>& t, const std::vector<Real>& volume, Real period,
-                                 Real window_start, Real window_end);
-
 }  // namespace overtop::solver

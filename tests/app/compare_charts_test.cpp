@@ -1,6 +1,6 @@
 // The compare charts as ChartSpecs, from hand-made member folders: what is drawn, with which
 // axes and labels (the pixels are the render tests' business).
-#include "app/compare_charts.h"
+#include "app/compare/charts.h"
 
 #include <gtest/gtest.h>
 

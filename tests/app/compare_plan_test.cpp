@@ -1,5 +1,5 @@
 // Which members `overtop compare` makes, and how it refuses bad requests — no simulation runs.
-#include "app/compare_plan.h"
+#include "app/compare/plan.h"
 
 #include <gtest/gtest.h>
 

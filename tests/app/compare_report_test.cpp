@@ -1,5 +1,5 @@
 // report.json and report.md of a compare folder, from hand-made member summaries.
-#include "app/compare_report.h"
+#include "app/compare/report.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // a bad line gets (README: Gui).
 #include <gtest/gtest.h>
 
-#include "app/gui_script.h"
+#include "app/gui/script.h"
 
 // Built only with the GUI (app/CMakeLists.txt: GLFW, X11 and ImGui found).
 #ifdef OVERTOP_HAS_GUI

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/compare_charts.h"
-#include "app/eurotop_overtopping.h"
+#include "app/compare/charts.h"
+#include "coastal/eurotop.h"
 
 namespace overtop::app {
 namespace {
@@ -58,14 +58,14 @@ TEST(OvertoppingChart, PointsPerSurfaceViscositySettingAndEurotopBand) {
   ASSERT_TRUE(c.band.has_value());
   EXPECT_LE(line->xs.front(), 0.5);
   EXPECT_GE(line->xs.back(), 1.5);
-  EurotopConditions k;
+  coastal::EurotopConditions k;
   k.hm0 = 0.1;
   k.tm10 = 1.5;
   k.toe_depth = 0.3;
   k.cot_alpha = 3.0;
   for (std::size_t i = 0; i < line->xs.size(); i += 20) {
     k.crest_freeboard = line->xs[i] * 0.1;
-    const EurotopPrediction p = eurotop_smooth_slope(k);
+    const coastal::EurotopPrediction p = coastal::eurotop_smooth_slope(k);
     EXPECT_NEAR(line->ys[i], p.dimensionless, 1e-12 * p.dimensionless);
     EXPECT_EQ(c.band->xs[i], line->xs[i]);
     EXPECT_NEAR(c.band->lo[i], p.dimensionless_lower, 1e-12 * p.dimensionless);

@@ -1,6 +1,6 @@
 // The preset's `overtopping_formulas` block through the loader: values, defaults and each bad
 // value's message.
-#include "app/overtopping_formulas.h"
+#include "app/preset/overtopping_formulas.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/preset_loader.h"
+#include "app/preset/preset_loader.h"
 
 namespace overtop::app {
 namespace {

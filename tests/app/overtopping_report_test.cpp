@@ -1,31 +1,23 @@
 // The overtopping report from hand-made numbers (no simulation): the steady window, the
 // summary.json block's key names and values, the formulas it quotes and overtopping.md.
-#include "app/overtopping_report.h"
+#include "app/report/overtopping_report.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "app/eurotop_overtopping.h"
-#include "app/weggel_overtopping.h"
-#include "solver/piston_paddle.h"
+#include "coastal/eurotop.h"
+#include "coastal/weggel.h"
 
 namespace overtop::app {
 namespace {
 
-TEST(OvertoppingReport, SteadyWindowIsRampPlusTravelPlusTwoPeriodsInWholePeriods) {
-  // d = 0.3 m, T = 1.5 s: kd = 0.627, Cg from linear theory; 6 m to the toe.
-  const double g = 9.81, T = 1.5, d = 0.3;
-  const double k = solver::wave_number(2.0 * M_PI / T, d, g);
-  const double cg = 0.5 * (1.0 + 2.0 * k * d / std::sinh(2.0 * k * d)) * (2.0 * M_PI / T) / k;
-  const SteadyWindow w = steady_window(3.0, 6.0, T, d, 30.0, g);
-  EXPECT_NEAR(w.travel_time, 6.0 / cg, 1e-12);
-  EXPECT_NEAR(w.start, 3.0 + 6.0 / cg + 2.0 * T, 1e-12);
-  const double periods = (w.end - w.start) / T;
-  EXPECT_NEAR(periods, std::round(periods), 1e-9);  // whole periods
-  EXPECT_LE(w.end, 30.0);
-  EXPECT_GT(w.end + T, 30.0);  // the last whole period before the end
-  EXPECT_NE(w.rule.find("two periods"), std::string::npos);
+TEST(OvertoppingReport, SteadyWindowRuleSaysItsNumbers) {
+  const coastal::SteadyWindow w = coastal::steady_window(3.0, 6.0, 1.5, 0.3, 30.0, 9.81);
+  const std::string rule = steady_window_rule(w, 3.0, 6.0);
+  EXPECT_NE(rule.find("two periods"), std::string::npos) << rule;
+  EXPECT_NE(rule.find("(3 s)"), std::string::npos) << rule;
+  EXPECT_NE(rule.find("6 m"), std::string::npos) << rule;
 }
 
 TEST(OvertoppingReport, SummaryBlockHasTheInterfaceKeys) {
@@ -57,25 +49,25 @@ TEST(OvertoppingReport, SummaryBlockHasTheInterfaceKeys) {
   EXPECT_NEAR(j["dimensionless_q"].get<double>(), 1e-3 / std::sqrt(9.81 * 1e-3), 1e-15);
 
   // The formulas it quotes are the formulas, with Hm0 = H and T_m-1,0 = T.
-  EurotopConditions c;
+  coastal::EurotopConditions c;
   c.hm0 = 0.1;
   c.tm10 = 2.0;
   c.crest_freeboard = 0.05;
   c.toe_depth = 0.25;
   c.cot_alpha = 3.0;
-  const EurotopPrediction e = eurotop_smooth_slope(c);
+  const coastal::EurotopPrediction e = coastal::eurotop_smooth_slope(c);
   EXPECT_EQ(j["eurotop"]["equation"], e.equation);
   EXPECT_DOUBLE_EQ(j["eurotop"]["q_m3_per_s_per_m"].get<double>(), e.q);
   EXPECT_LT(j["eurotop"]["q_lower"].get<double>(), e.q);
   EXPECT_GT(j["eurotop"]["q_upper"].get<double>(), e.q);
-  WeggelInputs in;
-  in.deepwater_height = weggel_deepwater_height(0.1, 2.0, 0.25, 9.81);
-  in.runup = ahrens_titus_runup(0.1, 2.0, 0.25, 3.0, 9.81);
+  coastal::WeggelInputs in;
+  in.deepwater_height = coastal::weggel_deepwater_height(0.1, 2.0, 0.25, 9.81);
+  in.runup = coastal::ahrens_titus_runup(0.1, 2.0, 0.25, 3.0, 9.81);
   in.freeboard = 0.05;
   in.q0_star = 0.025;
-  in.alpha = weggel_alpha_from_slope(3.0);
+  in.alpha = coastal::weggel_alpha_from_slope(3.0);
   in.cot_theta = 3.0;
-  EXPECT_DOUBLE_EQ(j["weggel"]["q_m3_per_s_per_m"].get<double>(), weggel_regular(in));
+  EXPECT_DOUBLE_EQ(j["weggel"]["q_m3_per_s_per_m"].get<double>(), coastal::weggel_regular(in));
   EXPECT_DOUBLE_EQ(j["weggel"]["alpha"].get<double>(), in.alpha);
   EXPECT_NE(j["weggel"]["source"].get<std::string>().find("example 6"), std::string::npos);
 

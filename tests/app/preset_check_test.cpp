@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "app/preset_loader.h"
+#include "app/preset/preset_loader.h"
 #include "solver/spec_check.h"
 
 namespace overtop::app {

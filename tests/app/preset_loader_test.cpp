@@ -1,5 +1,5 @@
 // Preset loading: one test per class of bad input, each asserting the exact line the user sees.
-#include "app/preset_loader.h"
+#include "app/preset/preset_loader.h"
 
 #include <gtest/gtest.h>
 

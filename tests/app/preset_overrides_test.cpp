@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <string>
 
-#include "app/preset_loader.h"
+#include "app/preset/preset_loader.h"
 
 namespace overtop::app {
 namespace {

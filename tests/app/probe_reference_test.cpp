@@ -1,6 +1,6 @@
 // A probe's `reference`: measured data read, scaled into the probe's units and drawn on its
 // compare chart; a bad file, column or scale is refused at load time with the key that is wrong.
-#include "app/probe_reference.h"
+#include "app/preset/probe_reference.h"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "app/compare_charts.h"
-#include "app/preset_loader.h"
+#include "app/compare/charts.h"
+#include "app/preset/preset_loader.h"
 
 namespace overtop::app {
 namespace {

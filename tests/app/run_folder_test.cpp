@@ -1,5 +1,5 @@
 // The run folder: numbered siblings, --out refusal and --overwrite, unwritable places.
-#include "app/run_folder.h"
+#include "app/run/run_folder.h"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <sstream>
 #include <string>
 
-#include "app/preset_loader.h"
+#include "app/preset/preset_loader.h"
 #include "solver/structure.h"
 
 namespace overtop::app {

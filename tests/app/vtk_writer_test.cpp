@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "app/vtk_writer.h"
+#include "app/io/vtk_writer.h"
 
 namespace {
 

@@ -7,7 +7,7 @@
 // preset runs 11.6 s); two runs of about 1 100 particles, about 75 s of one core each here.
 #include <cmath>
 
-#include "solver/probes/reflection_analysis.h"
+#include "coastal/reflection_analysis.h"
 #include "tests/support/run_support.h"
 
 using namespace overtop::test;
@@ -16,8 +16,8 @@ namespace {
 
 constexpr double kT = 0.8, kDepth = 0.1, kG = 9.81;
 
-std::vector<overtop::solver::GaugeRecord> gauges(const std::filesystem::path& dir) {
-  std::vector<overtop::solver::GaugeRecord> out;
+std::vector<overtop::coastal::GaugeRecord> gauges(const std::filesystem::path& dir) {
+  std::vector<overtop::coastal::GaugeRecord> out;
   for (const auto& [name, x] : {std::pair<std::string, double>{"m1", 0.15}, {"m2", 0.221}, {"m3", 0.33}}) {
     const Table t = read_csv(dir / "probes" / (name + ".csv"));
     out.push_back({x, t["t [s]"], t["eta [m]"]});
@@ -25,9 +25,9 @@ std::vector<overtop::solver::GaugeRecord> gauges(const std::filesystem::path& di
   return out;
 }
 
-double incident(const std::vector<overtop::solver::GaugeRecord>& g, double t0, int periods) {
+double incident(const std::vector<overtop::coastal::GaugeRecord>& g, double t0, int periods) {
   const auto r =
-      overtop::solver::separate_incident_reflected(g, kDepth, kG, t0, t0 + periods * kT, 0.5 / kT, 1.5 / kT);
+      overtop::coastal::separate_incident_reflected(g, kDepth, kG, t0, t0 + periods * kT, 0.5 / kT, 1.5 / kT);
   EXPECT_TRUE(r.ok);
   return r.incident_height;
 }

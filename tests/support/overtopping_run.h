@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "app/preset_loader.h"
+#include "app/preset/preset_loader.h"
+#include "coastal/overtopping_rate.h"
 #include "solver/probes/overtopping_gate.h"
 #include "solver/simulation.h"
 #include "solver/structure.h"
@@ -84,12 +85,12 @@ inline OvertoppingRecord run_overtopping(const std::string& preset, const std::v
   return r;
 }
 
-inline solver::OvertoppingRate steady_rate(const OvertoppingRecord& r) {
-  return solver::overtopping_rate(r.t, r.volume, r.period, r.steady_from, r.duration);
+inline coastal::OvertoppingRate steady_rate(const OvertoppingRecord& r) {
+  return coastal::overtopping_rate(r.t, r.volume, r.period, r.steady_from, r.duration);
 }
 
 inline void print_record(const char* label, const OvertoppingRecord& r) {
-  const solver::OvertoppingRate rate = steady_rate(r);
+  const coastal::OvertoppingRate rate = steady_rate(r);
   std::printf("%s: Rc %.3f m, gate %.6f m3/m, landward %.6f m3/m (%.1f particles), window %.2f-%.2f s, "
               "%d waves, %.6f m3/m per wave (%.1f particles), q %.3g m2/s, %zu removed, %.0f s wall\n",
               label, r.crest_height, r.final_gate, r.landward, r.landward / r.particle_volume, rate.window_start,
@@ -110,7 +111,7 @@ inline void expect_gate_matches_basin_and_volume_falls(const OvertoppingRecord& 
     EXPECT_NEAR(r->final_gate, r->landward, 0.05 * r->landward + 1e-12) << "Rc = " << r->crest_height;
   }
   EXPECT_GT(low.landward, 10.0 * low.particle_volume);
-  const solver::OvertoppingRate a = steady_rate(low), b = steady_rate(high);
+  const coastal::OvertoppingRate a = steady_rate(low), b = steady_rate(high);
   ASSERT_GE(a.waves, 1);
   EXPECT_GT(a.volume_per_wave, 0.0);
   EXPECT_LT(b.volume_per_wave, a.volume_per_wave);

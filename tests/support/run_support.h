@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/preset_loader.h"
-#include "app/run_case.h"
+#include "app/preset/preset_loader.h"
+#include "app/run/run_case.h"
 
 namespace overtop::test {
 

@@ -45,12 +45,6 @@ inline std::complex<double> harmonic(const Table& g, double period, double t0, d
   return {x[1], -x[2]};  // a cos ωt + b sin ωt = Re{(a − i b) e^{iωt}}
 }
 
-// Linear group velocity (m/s) of waves of period T (s) in depth d (m).
-inline double group_velocity(double wavelength, double period, double depth) {
-  const double k = 2.0 * M_PI / wavelength;
-  return 0.5 * wavelength / period * (1.0 + 2.0 * k * depth / std::sinh(2.0 * k * depth));
-}
-
 // Wavelength from the phase lag of the harmonic between gauges dx apart (upstream a, downstream
 // b): k dx = arg(Z_a / Z_b) modulo 2π, the branch taken nearest the expected k dx.
 inline double wavelength_from_phase_lag(std::complex<double> a, std::complex<double> b, double dx,

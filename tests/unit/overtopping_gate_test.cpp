@@ -1,7 +1,6 @@
 // Overtopping gate on hand-made states: particles moved across the gate give their net volume
 // (m/ρ, per unit width), over-and-back gives zero, a particle removed after crossing still
-// counts, the storage order (the cell sort) does not matter; and overtopping_rate over whole
-// periods of a made-up cumulative series.
+// counts, and the storage order (the cell sort) does not matter.
 #include "solver/probes/overtopping_gate.h"
 
 #include <gtest/gtest.h>
@@ -110,25 +109,4 @@ TEST(OvertoppingGate, StorageOrderDoesNotChangeTheSum) {
   gb.observe(b);
   EXPECT_GT(ga.volume(), 0.0);
   EXPECT_EQ(ga.volume(), gb.volume());
-}
-
-TEST(OvertoppingRate, VolumePerWaveOverWholePeriods) {
-  // V(t) = 0 up to t = 2 s, then 0.003 m3/m per period T = 1.5 s, sampled every 0.04 s.
-  std::vector<Real> t, v;
-  for (int i = 0; i <= 300; ++i) {
-    t.push_back(0.04 * i);
-    v.push_back(std::max(0.0, t.back() - 2.0) * 0.003 / 1.5);
-  }
-  const OvertoppingRate r = overtopping_rate(t, v, 1.5, 3.0, 11.0);
-  EXPECT_EQ(r.waves, 5);  // (11 - 3)/1.5 = 5.33: five whole periods
-  EXPECT_DOUBLE_EQ(r.window_start, 3.0);
-  EXPECT_NEAR(r.window_end, 10.5, 1e-12);
-  EXPECT_NEAR(r.volume_per_wave, 0.003, 1e-12);
-  EXPECT_NEAR(r.mean_discharge, 0.002, 1e-12);
-  // A window past the end of the series is cut at its last sample (12 s): (12 - 3)/1.5 = 6.
-  EXPECT_EQ(overtopping_rate(t, v, 1.5, 3.0, 100.0).waves, 6);
-  // Shorter than a period: no waves, no rate.
-  const OvertoppingRate none = overtopping_rate(t, v, 1.5, 3.0, 4.0);
-  EXPECT_EQ(none.waves, 0);
-  EXPECT_EQ(none.volume_per_wave, 0.0);
 }

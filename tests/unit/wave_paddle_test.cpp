@@ -5,9 +5,11 @@
 
 #include <cmath>
 
+#include "coastal/linear_wave_theory.h"
 #include "solver/piston_paddle.h"
 
 using namespace overtop::solver;
+namespace coastal = overtop::coastal;
 
 namespace {
 
@@ -40,12 +42,12 @@ TEST(WavePaddle, DispersionRelationIsSolved) {
   for (Real d : {0.05, 0.44, 5.0})
     for (Real T : {0.5, 1.0, 3.0, 10.0}) {
       const Real omega = 2 * kPi / T;
-      const Real k = wave_number(omega, d, kG);
+      const Real k = coastal::wave_number(omega, d, kG);
       EXPECT_NEAR(kG * k * std::tanh(k * d), omega * omega, 1e-10 * omega * omega);
     }
   // Deep and shallow limits: L → g T²/(2π), L → T sqrt(g d).
-  EXPECT_NEAR(wavelength(1.0, 100.0, kG), kG / (2 * kPi), 1e-9);
-  EXPECT_NEAR(wavelength(100.0, 0.1, kG), 100.0 * std::sqrt(kG * 0.1), 0.01 * 100.0 * std::sqrt(kG * 0.1));
+  EXPECT_NEAR(coastal::wavelength(1.0, 100.0, kG), kG / (2 * kPi), 1e-9);
+  EXPECT_NEAR(coastal::wavelength(100.0, 0.1, kG), 100.0 * std::sqrt(kG * 0.1), 0.01 * 100.0 * std::sqrt(kG * 0.1));
 }
 
 TEST(WavePaddle, BieselTransferFunctionLimits) {
@@ -60,7 +62,7 @@ TEST(WavePaddle, BieselTransferFunctionLimits) {
 TEST(WavePaddle, RegularStrokeRampAndContinuity) {
   const WaveSpec w = regular(0.01, 0.8, 0.1);
   const PistonPaddle paddle(w, kG);
-  const Real k = wave_number(2 * kPi / 0.8, 0.1, kG);
+  const Real k = coastal::wave_number(2 * kPi / 0.8, 0.1, kG);
   EXPECT_NEAR(paddle.stroke(), 0.01 / piston_height_to_stroke(k * 0.1), 1e-12);
   // At rest at t = 0, full amplitude after the two-period ramp.
   EXPECT_EQ(paddle.target(0.0).x, 0.0);

@@ -4,11 +4,12 @@
 
 #include <cmath>
 
-#include "solver/piston_paddle.h"
-#include "solver/probes/reflection_analysis.h"
+#include "coastal/linear_wave_theory.h"
+#include "coastal/reflection_analysis.h"
 #include "solver/wave_spectrum.h"
 
 using namespace overtop::solver;
+using namespace overtop::coastal;
 
 namespace {
 

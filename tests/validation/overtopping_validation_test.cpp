@@ -12,7 +12,7 @@ TEST(SlopingSeawallValidation, VolumePerWaveAgreesAtOneAndAHalfTimesTheSpacing) 
   print_record("dr0 = 0.01", fine);
   print_record("dr0 = 0.015", coarse);
   ASSERT_TRUE(fine.completed && coarse.completed);
-  const overtop::solver::OvertoppingRate a = steady_rate(fine), b = steady_rate(coarse);
+  const overtop::coastal::OvertoppingRate a = steady_rate(fine), b = steady_rate(coarse);
   ASSERT_GE(a.waves, 3);
   ASSERT_GT(a.volume_per_wave, 0.0);
   EXPECT_NEAR(b.volume_per_wave, a.volume_per_wave, 0.30 * a.volume_per_wave);

@@ -3,8 +3,9 @@
 // within 3 %; JONSWAP Hm0 and Tp at a gauge within 10 %. Tolerances from the wavemaker issue
 // (#10), fixed before any result was seen.
 #include <cmath>
+#include <numbers>
 
-#include "solver/piston_paddle.h"
+#include "coastal/linear_wave_theory.h"
 #include "solver/wave_spectrum.h"
 #include "tests/support/wave_records.h"
 
@@ -21,8 +22,8 @@ constexpr double kDepth = 0.1, kG = 9.81;
 TEST(WavesValidation, RegularWavesOverTwoWavelengths) {
   const double T = 0.55, H = 0.01;
   const auto dir = run_preset("regular_waves.json", {"output.fps=50"}, "validation_regular");
-  const double L = overtop::solver::wavelength(T, kDepth, kG);
-  const double cg = group_velocity(L, T, kDepth);
+  const double L = overtop::coastal::wavelength(T, kDepth, kG);
+  const double cg = overtop::coastal::group_velocity(2.0 * std::numbers::pi / T, kDepth, kG);
   // Every gauge is read over the same two periods, once the end of the one-period ramp has
   // reached the farthest (at the group velocity) and a quarter period more.
   const double t0 = T + 0.85 / cg + 0.25 * T, t1 = t0 + 2.0 * T;

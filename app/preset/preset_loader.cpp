@@ -1,0 +1,595 @@
+#include "app/preset/preset_loader.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "app/preset/json_reader.h"
+#include "solver/probes/wave_gauge.h"
+#include "solver/snapshot.h"
+#include "solver/spec_check.h"
+#include "solver/structure.h"
+
+namespace overtop::app {
+namespace {
+
+using nlohmann::json;
+using solver::Vec2;
+
+const std::string kSetFile = "--set";
+
+Vec2 vec(const Point& p) { return Vec2(p[0], p[1]); }
+
+std::string point_text(const Point& p) {
+  std::string text = "[";  // += rather than "[" + …: GCC 12 -Wrestrict false positive (bug 105329)
+  text += format_number(p[0]);
+  text += ", ";
+  text += format_number(p[1]);
+  return text + "]";
+}
+
+bool is_under(const std::string& pointer, const std::string& root) {
+  return pointer == root || pointer.rfind(root + "/", 0) == 0;
+}
+
+// A --set argument. Overrides are applied to the document before it is read, so they pass
+// every check the file does.
+struct Override {
+  std::vector<std::string> path;  // key.path split at dots
+  json value;
+};
+
+// Splits "a.b.0.c=value"; a problem (and nullopt) when there is no '=' or an empty segment.
+std::optional<Override> parse_override(const std::string& argument, std::vector<Problem>& problems) {
+  std::size_t eq = argument.find('=');
+  Override o;
+  if (eq != std::string::npos && eq > 0) {
+    std::string key = argument.substr(0, eq);
+    std::size_t start = 0;
+    while (true) {
+      std::size_t dot = key.find('.', start);
+      o.path.push_back(key.substr(start, dot - start));
+      if (dot == std::string::npos) break;
+      start = dot + 1;
+    }
+  }
+  bool ok = !o.path.empty();
+  for (const std::string& segment : o.path) ok = ok && !segment.empty();
+  if (!ok) {
+    problems.push_back({kSetFile, "", "key.path=value", json_quoted(argument)});
+    return std::nullopt;
+  }
+  std::string text = argument.substr(eq + 1);
+  std::vector<Problem> ignored;  // not JSON: the value is the string itself
+  std::optional<json> parsed = parse_json(text, kSetFile, ignored);
+  o.value = parsed ? *parsed : json(text);
+  return o;
+}
+
+bool is_index(const std::string& segment) {
+  return segment.find_first_not_of("0123456789") == std::string::npos && segment.size() < 10;
+}
+
+// Writes the override into `doc` and returns the pointer of the highest node it created or
+// replaced: problems at or under it are the --set argument's, not the file's. Objects missing
+// on the way are created, so that unknown keys are caught (and suggested) by the reader.
+std::optional<std::string> apply_override(json& doc, const Override& o, std::vector<Problem>& problems) {
+  json* node = &doc;
+  std::string pointer;
+  std::optional<std::string> created;
+  for (std::size_t i = 0; i < o.path.size(); ++i) {
+    const std::string& segment = o.path[i];
+    const bool last = i + 1 == o.path.size();
+    if (node->is_object()) {
+      pointer = child_pointer(pointer, segment);
+      if (!node->contains(segment)) {
+        if (!created) created = pointer;
+        (*node)[segment] = json::object();
+      }
+      node = &(*node)[segment];
+    } else if (node->is_array()) {
+      if (!is_index(segment) || std::stoul(segment) >= node->size()) {
+        std::string range = node->empty() ? "none, the array is empty"
+                                          : "0 to " + std::to_string(node->size() - 1);
+        problems.push_back({kSetFile, pointer, "an array index (" + range + ")", json_quoted(segment)});
+        return std::nullopt;
+      }
+      pointer = child_pointer(pointer, std::stoul(segment));
+      node = &(*node)[std::stoul(segment)];
+    } else {
+      problems.push_back({kSetFile, pointer, "an object or array to hold " + json_quoted(segment),
+                          describe(*node)});
+      return std::nullopt;
+    }
+    if (last) *node = o.value;
+  }
+  return created.value_or(pointer);
+}
+
+// Problems the loader itself finds in a value it read (ranges that are not the solver's business).
+void need(JsonObject& obj, std::string_view key, bool ok, const std::string& expected, double found) {
+  if (!ok) obj.add_problem(key, expected, format_number(found));
+}
+
+bool is_safe_name(const std::string& name) {
+  if (name.empty() || name[0] == '.' || name.size() > 100) return false;
+  for (char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') return false;
+  return true;
+}
+
+// One function per block; each reads exactly the keys DESIGN §4 (and cases/README.md) lists
+// for it, so anything else is an unknown key.
+void read_domain(JsonObject root, solver::CaseSpec& spec) {
+  root.require("domain", "an object {\"min\": [x, y], \"max\": [x, y]} (m)");
+  JsonObject domain = root.object("domain");
+  domain.require("min", "[x, y] (m)");
+  domain.require("max", "[x, y] (m)");
+  spec.domain.min = vec(domain.point("min", {0.0, 0.0}));
+  spec.domain.max = vec(domain.point("max", {0.0, 0.0}));
+  std::vector<std::size_t> sides = root.choice_list("open_sides", {"left", "right", "top", "bottom"});
+  for (std::size_t side : sides) {
+    bool* flags[] = {&spec.open_sides.left, &spec.open_sides.right, &spec.open_sides.top, &spec.open_sides.bottom};
+    *flags[side] = true;
+  }
+}
+
+void read_geometry(JsonObject root, solver::CaseSpec& spec) {
+  for (JsonObject wall : root.objects("walls")) {
+    solver::WallSpec w;
+    for (const Point& p : wall.points("points")) w.points.push_back(vec(p));
+    w.layers = wall.integer("layers", w.layers);
+    spec.walls.push_back(w);
+  }
+  root.require("fluid", "an array of fluid blocks [{\"box\": {...}} or {\"polygon\": [...]}, ...]");
+  for (JsonObject block : root.objects("fluid")) {
+    solver::FluidSpec f;
+    if (block.has("box")) {
+      JsonObject box = block.object("box");
+      box.require("min", "[x, y] (m)");
+      box.require("max", "[x, y] (m)");
+      f.box = solver::Box{vec(box.point("min", {0.0, 0.0})), vec(box.point("max", {0.0, 0.0}))};
+    }
+    if (block.has("polygon"))
+      for (const Point& p : block.points("polygon")) f.polygon.push_back(vec(p));
+    spec.fluid.push_back(f);
+  }
+}
+
+void read_solver(JsonObject root, solver::SolverSpec& s) {
+  using namespace solver;
+  JsonObject obj = root.object("solver");
+  s.scheme = obj.choice("scheme", s.scheme, {{"wcsph", SchemeKind::Wcsph}, {"isph", SchemeKind::Isph}});
+  s.kernel = obj.choice("kernel", s.kernel,
+                        {{"wendland_c2", KernelKind::WendlandC2}, {"cubic_spline", KernelKind::CubicSpline}});
+  s.h_over_dr0 = obj.number("h_over_dr0", s.h_over_dr0);
+  s.integrator = obj.choice("integrator", s.integrator,
+                            {{"symplectic", IntegratorKind::Symplectic}, {"verlet", IntegratorKind::Verlet}});
+  s.verlet_euler_every = obj.integer("verlet_euler_every", s.verlet_euler_every);
+  s.cfl = obj.number("cfl", s.cfl);
+  s.c0 = obj.number("c0", s.c0);
+  s.rho0 = obj.number("rho0", s.rho0);
+  s.nu_water = obj.number("nu_water", s.nu_water);
+  s.dt_max = obj.number("dt_max", s.dt_max);
+  JsonObject diffusion = obj.object("density_diffusion");
+  s.density_diffusion.enabled = diffusion.boolean("enabled", s.density_diffusion.enabled);
+  s.density_diffusion.delta = diffusion.number("delta", s.density_diffusion.delta);
+  s.viscosity = obj.choice("viscosity", s.viscosity,
+                           {{"laminar_sps", ViscosityModel::LaminarSps}, {"artificial", ViscosityModel::Artificial}});
+  s.alpha = obj.number("alpha", s.alpha);
+  JsonObject ppe = obj.object("ppe");
+  s.ppe.source = ppe.choice("source", s.ppe.source,
+                            {{"divergence_free", PpeSource::DivergenceFree},
+                             {"density_invariant", PpeSource::DensityInvariant},
+                             {"mixed", PpeSource::Mixed}});
+  s.ppe.mix = ppe.number("mix", s.ppe.mix);
+  s.ppe.tolerance = ppe.number("tolerance", s.ppe.tolerance);
+  s.ppe.max_iterations = ppe.integer("max_iterations", s.ppe.max_iterations);
+  s.ppe.dirichlet_threshold = ppe.number("dirichlet_threshold", s.ppe.dirichlet_threshold);
+  s.ppe.preconditioner = ppe.choice("preconditioner", s.ppe.preconditioner,
+                                    {{"incomplete_lut", PpePreconditioner::IncompleteLut},
+                                     {"diagonal", PpePreconditioner::Diagonal}});
+  s.ppe.free_surface = ppe.choice("free_surface", s.ppe.free_surface,
+                                  {{"extrapolated", FreeSurfacePressure::Extrapolated},
+                                   {"particle", FreeSurfacePressure::AtParticle}});
+  JsonObject shifting = obj.object("shifting");
+  s.shifting.enabled = shifting.boolean("enabled", s.shifting.enabled);
+  s.shifting.coefficient = shifting.number("coefficient", s.shifting.coefficient);
+}
+
+void read_physics(JsonObject root, solver::CaseSpec& spec) {
+  using namespace solver;
+  JsonObject turbulence = root.object("turbulence");
+  spec.turbulence.model = turbulence.choice("model", spec.turbulence.model,
+                                            {{"sps", TurbulenceModel::Sps}, {"none", TurbulenceModel::None}});
+  spec.turbulence.cs = turbulence.number("cs", spec.turbulence.cs);
+
+  SurfaceViscositySpec& sv = spec.surface_viscosity;
+  JsonObject obj = root.object("surface_viscosity");
+  sv.enabled = obj.boolean("enabled", sv.enabled);
+  sv.nu = obj.optional_number("nu");
+  sv.coefficient = obj.optional_number("coefficient");
+  sv.reference_depth = obj.number("reference_depth", sv.reference_depth);
+  sv.criterion = obj.choice("criterion", sv.criterion,
+                            {{"kernel_sum", SurfaceCriterion::KernelSum},
+                             {"position_divergence", SurfaceCriterion::PositionDivergence}});
+  Point ramp = obj.point("ramp", {sv.ramp_full, sv.ramp_none});
+  sv.ramp_full = ramp[0];
+  sv.ramp_none = ramp[1];
+  sv.divergence_threshold = obj.number("divergence_threshold", sv.divergence_threshold);
+
+  JsonObject wave = root.object("initial_wave");
+  spec.initial_wave_amplitude = wave.number("amplitude", spec.initial_wave_amplitude);
+  spec.initial_wave_length = wave.number("length", spec.initial_wave_length);
+  spec.initial_wave_x0 = wave.number("x0", spec.initial_wave_x0);
+
+  JsonObject metrics = root.object("metrics");
+  spec.noise_window_start = metrics.number("noise_window_start", spec.noise_window_start);
+}
+
+void read_probes(JsonObject root, const std::filesystem::path& preset_dir, solver::CaseSpec& spec,
+                 std::vector<ProbeReference>& references) {
+  using solver::ProbeType;
+  const std::vector<std::pair<std::string, ProbeType>> types = {
+      {"surge_front", ProbeType::SurgeFront}, {"pressure", ProbeType::Pressure},
+      {"wave_gauge", ProbeType::WaveGauge},   {"overtopping_gate", ProbeType::OvertoppingGate},
+      {"runup", ProbeType::Runup}};
+  for (JsonObject obj : root.objects("probes")) {
+    solver::ProbeSpec probe;
+    obj.require("name", "a name (it names probes/<name>.csv)");
+    probe.name = obj.string("name", "");
+    if (!probe.name.empty() && !is_safe_name(probe.name))
+      obj.add_problem("name", "a name of letters, digits, \"_\", \"-\" or \".\" (it names probes/<name>.csv)",
+                      json_quoted(probe.name));
+    obj.require("type", "one of \"surge_front\", \"pressure\", \"wave_gauge\", \"overtopping_gate\", \"runup\"");
+    std::vector<std::string> type_names;
+    for (const auto& t : types) type_names.push_back(t.first);
+    const std::size_t type = obj.choice_index("type", type_names, 1);
+    probe.type = types[type].second;
+    const std::string a = "a " + type_names[type] + " probe";
+    const bool at_point = probe.type == ProbeType::Pressure || probe.type == ProbeType::SurgeFront;
+    const bool at_x = probe.type == ProbeType::WaveGauge || probe.type == ProbeType::OvertoppingGate;
+    if (at_point) {
+      obj.require("position", "[x, y] (m) for " + a);
+      probe.position = vec(obj.point("position", {0.0, 0.0}));
+    } else {
+      obj.forbid("position", a + (at_x ? " takes \"x\"" : " takes neither \"position\" nor \"x\""));
+    }
+    if (probe.type == ProbeType::OvertoppingGate && spec.structure) {
+      // At the crest's landward edge unless the preset says otherwise, so that a sweep of
+      // structure.crest_height (which moves a sloping crest) keeps the gate on the crest.
+      probe.x = obj.number("x", solver::crest_landward_edge(*spec.structure)[0]);
+    } else if (at_x) {
+      obj.require("x", "a number (m) for " + a + (probe.type == ProbeType::OvertoppingGate
+                                                     ? " (or a \"structure\" block: x is then its crest's landward edge)"
+                                                     : ""));
+      probe.x = obj.number("x", 0.0);
+    } else {
+      obj.forbid("x", a + (at_point ? " takes \"position\"" : " takes neither \"position\" nor \"x\""));
+    }
+    if (probe.type == ProbeType::SurgeFront) probe.direction = obj.number("direction", probe.direction);
+    else obj.forbid("direction", "only a surge_front probe takes it");
+    if (obj.has("reference"))
+      if (auto r = read_probe_reference(obj.object("reference"), probe.name, preset_dir)) references.push_back(std::move(*r));
+    spec.probes.push_back(probe);
+  }
+}
+
+// A paddle displacement series: CSV with a header line, columns time (s) and displacement of the
+// face from rest (m); relative paths are taken from the preset's folder.
+void read_paddle_file(JsonObject& obj, const std::filesystem::path& preset_dir, solver::WaveSpec& w) {
+  std::filesystem::path path(w.file);
+  if (path.is_relative()) path = preset_dir / path;
+  std::ifstream in(path);
+  if (!in) {
+    obj.add_problem("file", "a readable CSV file (time [s], displacement [m]) relative to the preset",
+                    json_quoted(w.file) + " (" + std::strerror(errno) + ")");
+    return;
+  }
+  std::string line;
+  std::getline(in, line);  // header
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    double t = 0.0, x = 0.0;
+    char comma = 0;
+    std::istringstream ls(line);
+    if (!(ls >> t >> comma >> x) || comma != ',' || !std::isfinite(t) || !std::isfinite(x)) {
+      obj.add_problem("file", "rows \"time, displacement\" of two numbers",
+                      json_quoted(w.file) + " line " + std::to_string(row) + ": " + json_quoted(line));
+      return;
+    }
+    w.file_time.push_back(t);
+    w.file_displacement.push_back(x);
+  }
+}
+
+// DESIGN §4 `waves` and `damping_zone`, and the Mansard & Funke gauges.
+void read_waves(JsonObject root, const std::filesystem::path& preset_dir, solver::CaseSpec& spec) {
+  using solver::WaveType;
+  solver::WaveSpec& w = spec.waves;
+  JsonObject obj = root.object("waves");
+  w.type = obj.choice("type", w.type,
+                      {{"none", WaveType::None}, {"regular", WaveType::Regular}, {"solitary", WaveType::Solitary},
+                       {"jonswap", WaveType::Jonswap}, {"file", WaveType::File}});
+  if (w.type == WaveType::None) {
+    for (const char* key : {"height", "period", "depth", "ramp_time", "absorption", "absorption_drift_time",
+                            "paddle_x", "paddle_top", "paddle_layers", "start_time", "gamma", "seed",
+                            "components", "frequency_range", "file"})
+      obj.forbid(key, "no wavemaker without a \"type\"");
+  } else {
+    const bool spectral = w.type == WaveType::Jonswap;
+    std::string kind = "\"";  // += : GCC 12 -Wrestrict false positive (bug 105329)
+    kind += obj.string("type", "");
+    kind += "\" waves";
+    if (w.type != WaveType::File) {
+      obj.require("height", spectral ? "Hm0 (m)" : "the wave height H (m)");
+      w.height = obj.number("height", w.height);
+    } else {
+      obj.forbid("height", "\"file\" waves take the paddle motion from the file");
+    }
+    if (w.type == WaveType::Regular || spectral) {
+      obj.require("period", spectral ? "the peak period Tp (s)" : "the period T (s)");
+      w.period = obj.number("period", w.period);
+    } else {
+      obj.forbid("period", kind + " take no period");
+    }
+    obj.require("depth", "the still-water depth at the paddle (m)");
+    w.depth = obj.number("depth", w.depth);
+    obj.require("paddle_x", "the rest position of the paddle face (m)");
+    w.paddle_x = obj.number("paddle_x", w.paddle_x);
+    w.paddle_top = obj.number("paddle_top", w.paddle_top);
+    w.paddle_layers = obj.integer("paddle_layers", w.paddle_layers);
+    w.start_time = obj.number("start_time", w.start_time);
+    if (w.type == WaveType::Regular || spectral) w.ramp_time = obj.number("ramp_time", w.ramp_time);
+    else obj.forbid("ramp_time", kind + " take no ramp");
+    w.absorption = obj.boolean("absorption", w.absorption);
+    w.absorption_drift_time = obj.number("absorption_drift_time", w.absorption_drift_time);
+    if (spectral) {
+      w.gamma = obj.number("gamma", w.gamma);
+      const int seed = obj.integer("seed", static_cast<int>(w.seed));
+      need(obj, "seed", seed >= 0, "an integer >= 0", seed);
+      w.seed = static_cast<std::uint64_t>(std::max(seed, 0));
+      w.components = obj.integer("components", w.components);
+      Point range = obj.point("frequency_range", {w.f_min_over_fp, w.f_max_over_fp});
+      w.f_min_over_fp = range[0];
+      w.f_max_over_fp = range[1];
+    } else {
+      for (const char* key : {"gamma", "seed", "components", "frequency_range"})
+        obj.forbid(key, "only \"jonswap\" waves take it");
+    }
+    if (w.type == WaveType::File) {
+      obj.require("file", "a CSV file of the paddle displacement (time [s], displacement [m])");
+      w.file = obj.string("file", "");
+      if (!w.file.empty()) read_paddle_file(obj, preset_dir, w);
+    } else {
+      obj.forbid("file", "only \"file\" waves take it");
+    }
+  }
+
+  solver::DampingZoneSpec& z = spec.damping_zone;
+  const bool zone = root.has("damping_zone");
+  JsonObject dz = root.object("damping_zone");
+  z.enabled = dz.boolean("enabled", zone);
+  if (zone) {
+    dz.require("from_x", "where the zone starts (m)");
+    dz.require("to_x", "where it is strongest, the far end (m)");
+  }
+  z.from_x = dz.number("from_x", z.from_x);
+  z.to_x = dz.number("to_x", z.to_x);
+  z.strength = dz.number("strength", z.strength);
+
+  solver::ReflectionAnalysisSpec& r = spec.reflection;
+  JsonObject ra = root.object("reflection_analysis");
+  std::vector<std::string> gauges;
+  for (const solver::ProbeSpec& p : spec.probes)
+    if (p.type == solver::ProbeType::WaveGauge) gauges.push_back(p.name);
+  if (root.has("reflection_analysis")) ra.require("gauges", "three wave-gauge names");
+  for (std::size_t g : ra.choice_list("gauges", gauges)) r.gauges.push_back(gauges[g]);
+  r.from_t = ra.number("from_t", r.from_t);
+  r.depth = ra.number("depth", r.depth);
+}
+
+// DESIGN §4 `structure`: the seawall the case builder lays as a wall polyline (cases/README.md).
+void read_structure(JsonObject root, solver::CaseSpec& spec) {
+  using solver::StructureKind;
+  if (!root.has("structure")) return;
+  JsonObject obj = root.object("structure");
+  solver::StructureSpec s;
+  obj.require("type", "\"vertical\" or \"sloping\"");
+  s.kind = obj.choice("type", s.kind, {{"vertical", StructureKind::VerticalWall}, {"sloping", StructureKind::SlopingWall}});
+  obj.require("toe_x", "the x of the structure's toe (m)");
+  s.toe_x = obj.number("toe_x", s.toe_x);
+  obj.require("bed_level", "the y of the bed at the toe (m)");
+  s.bed_level = obj.number("bed_level", s.bed_level);
+  obj.require("crest_height", "the crest's height above still water Rc (m)");
+  s.crest_height = obj.number("crest_height", s.crest_height);
+  if (s.kind == StructureKind::SlopingWall) obj.require("slope", "cot(alpha) of the seaward face (3 for 1:3)");
+  s.slope = obj.number("slope", s.slope);
+  obj.require("crest_width", "the crest's horizontal width (m)");
+  s.crest_width = obj.number("crest_width", s.crest_width);
+  // Defaults to the fluid's still level, so that the resolved preset states the one the
+  // structure and the run-up gauge use.
+  s.still_water_level = obj.number("still_water_level", solver::still_water_level(spec));
+  obj.require("basin_floor", "the y of the collection basin's floor (m)");
+  s.basin_floor = obj.number("basin_floor", s.basin_floor);
+  obj.require("basin_length", "the collection basin's length behind the landward drop (m)");
+  s.basin_length = obj.number("basin_length", s.basin_length);
+  spec.structure = s;
+}
+
+void read_output(JsonObject root, double duration, OutputSpec& out) {
+  JsonObject obj = root.object("output");
+  out.fps = obj.number("fps", out.fps);
+  need(obj, "fps", out.fps > 0.0, "a number > 0 (frames per video second)", out.fps);
+  out.playback = obj.number("playback", out.playback);
+  need(obj, "playback", out.playback > 0.0, "a number > 0 (simulated seconds per video second)", out.playback);
+  // The output instants drive snapshots, CSV rows and frames; a typo in fps must not ask for
+  // millions of them.
+  constexpr double kMaxInstants = 1e6;
+  if (out.fps > 0.0 && out.playback > 0.0 && duration > 0.0 && duration / out.interval() > kMaxInstants)
+    obj.add_problem("fps", "at most 1e+06 output instants (duration x fps / playback)",
+                    format_number(out.fps) + " (" + format_number(std::ceil(duration / out.interval())) +
+                        " instants)");
+  for (const char* key : {"width", "height"}) {
+    int& size = std::string_view(key) == "width" ? out.width : out.height;
+    size = obj.integer(key, size);
+    // yuv420p halves the chroma planes, so H.264 needs even sizes.
+    need(obj, key, size >= 16 && size <= 7680 && size % 2 == 0, "an even integer in [16, 7680] (pixels)", size);
+  }
+  out.render.width = out.width;
+  out.render.height = out.height;
+
+  std::vector<std::pair<std::string, solver::Field>> fields;
+  for (int f = 0; f < solver::kFieldCount; ++f) {
+    auto field = static_cast<solver::Field>(f);
+    fields.emplace_back(solver::field_name(field), field);
+  }
+  out.render.field = obj.choice("field", out.render.field, fields);
+  using render::Colormap;
+  out.render.colormap = obj.choice("colormap", out.render.colormap,
+                                   {{"viridis", Colormap::Viridis}, {"cividis", Colormap::Cividis},
+                                    {"turbo", Colormap::Turbo}, {"diverging", Colormap::Diverging}});
+  if (std::optional<Point> range = obj.optional_point("range")) {
+    if (!((*range)[0] < (*range)[1]))
+      obj.add_problem("range", "[min, max] with min < max (in the field's unit)",
+                      point_text(*range));
+    out.range_given = true;
+    out.render.range.min = static_cast<float>((*range)[0]);
+    out.render.range.max = static_cast<float>((*range)[1]);
+  }
+  out.render.overlay = obj.boolean("overlay", out.render.overlay);
+  out.video = obj.boolean("video", out.video);
+  out.png = obj.boolean("png", out.png);
+  out.vtk = obj.boolean("vtk", out.vtk);
+}
+
+void read_preset(JsonObject root, const std::string& default_name, const std::filesystem::path& preset_dir,
+                 Preset& preset) {
+  solver::CaseSpec& spec = preset.spec;
+  spec.name = root.string("name", default_name);
+  if (!is_safe_name(spec.name))
+    root.add_problem("name", "a name of letters, digits, \"_\", \"-\" or \".\" (it names the run folder)",
+                     json_quoted(spec.name));
+  spec.description = root.string("description", spec.description);
+  spec.dr0 = root.number("dr0", spec.dr0);
+  spec.duration = root.number("duration", spec.duration);
+  spec.gravity = vec(root.point("gravity", {spec.gravity.x(), spec.gravity.y()}));
+  read_domain(root, spec);
+  read_geometry(root, spec);
+  read_structure(root, spec);
+  read_solver(root, spec.solver);
+  read_physics(root, spec);
+  read_probes(root, preset_dir, spec, preset.references);
+  read_waves(root, preset_dir, spec);
+  read_output(root, spec.duration, preset.output);
+  read_overtopping_formulas(root, preset.formulas);
+}
+
+// The particle-count limit in solver::check is fixed; on a machine with less memory than it
+// assumes, refuse what would not fit (half the RAM, leaving room for the renderer and encoder).
+std::optional<Problem> memory_problem(const solver::CaseSpec& spec, const std::string& file) {
+  const double pages = static_cast<double>(sysconf(_SC_PHYS_PAGES));
+  const double page_size = static_cast<double>(sysconf(_SC_PAGESIZE));
+  if (pages <= 0 || page_size <= 0) return std::nullopt;
+  const double limit = 0.5 * pages * page_size;
+  const double count = solver::estimated_particle_count(spec);
+  const double bytes = count * solver::kBytesPerParticle;
+  if (bytes <= limit) return std::nullopt;
+  char expected[160], found[160];
+  std::snprintf(expected, sizeof expected, "a spacing whose particles fit in half this machine's memory (%.3g GB)",
+                limit / 1e9);
+  std::snprintf(found, sizeof found, "%s (about %.3g particles, %.3g GB)", format_number(spec.dr0).c_str(), count,
+                bytes / 1e9);
+  return Problem{file, "/dr0", expected, found};
+}
+
+}  // namespace
+
+LoadResult load_preset_text(std::string_view text, const std::string& file,
+                            const std::vector<std::string>& set_overrides) {
+  LoadResult result;
+  std::vector<Override> overrides;
+  std::optional<json> doc = parse_json(text, file, result.problems);
+  for (const std::string& argument : set_overrides)
+    if (auto o = parse_override(argument, result.problems)) overrides.push_back(*o);
+  if (!doc) return result;
+
+  std::vector<std::string> override_roots;
+  if (doc->is_object())
+    for (const Override& o : overrides)
+      if (auto root = apply_override(*doc, o, result.problems)) override_roots.push_back(*root);
+
+  Preset preset;
+  preset.source = file;
+  JsonReader reader(file, *doc);
+  read_preset(reader.root(), std::filesystem::path(file).stem().string(),
+              std::filesystem::path(file).parent_path(), preset);
+  reader.report_unknown_keys();
+  std::vector<Problem> found = reader.problems();
+
+  // A value the reader already refused was replaced by its default; what check() says about
+  // it (or about what contains it) would be noise.
+  auto already_reported = [&](const std::string& path) {
+    for (const Problem& p : reader.problems())
+      if (is_under(path, p.pointer) || is_under(p.pointer, path)) return true;
+    return false;
+  };
+  std::vector<solver::SpecProblem> spec_problems = solver::check(preset.spec);
+  for (const solver::SpecProblem& p : spec_problems)
+    if (!already_reported(p.path)) found.push_back({file, p.path, p.expected, p.found});
+  if (spec_problems.empty())
+    if (auto p = memory_problem(preset.spec, file)) found.push_back(*p);
+
+  for (Problem& p : found)
+    for (const std::string& root : override_roots)
+      if (is_under(p.pointer, root)) p.file = kSetFile;
+  result.problems.insert(result.problems.end(), found.begin(), found.end());
+
+  if (result.problems.empty()) {
+    for (const solver::SpecProblem& w : solver::fill_warnings(preset.spec))
+      result.warnings.push_back({file, w.path, w.expected, w.found});
+    preset.resolved = reader.resolved();
+    result.preset = std::move(preset);
+  }
+  return result;
+}
+
+LoadResult load_preset(const std::filesystem::path& file, const std::vector<std::string>& set_overrides) {
+  const std::string name = file.string();
+  auto refuse = [&](std::string expected, std::string found) {
+    LoadResult result;
+    result.problems.push_back({name, "", std::move(expected), std::move(found)});
+    return result;
+  };
+  std::error_code ec;
+  const auto status = std::filesystem::status(file, ec);
+  if (status.type() == std::filesystem::file_type::not_found) return refuse("an existing preset file", "no such file");
+  if (ec) return refuse("a readable preset file", ec.message());
+  if (std::filesystem::is_directory(status)) return refuse("a preset file", "a directory");
+  if (std::filesystem::is_regular_file(status)) {
+    const std::uintmax_t size = std::filesystem::file_size(file, ec);
+    if (!ec && size > kMaxPresetBytes)
+      return refuse("a file of at most 16 MiB", "a file of " + std::to_string(size) + " bytes");
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return refuse("a readable preset file", std::strerror(errno));
+  // Read in chunks and stop past the limit: a pipe or a device has no size to check up front.
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxPresetBytes) return refuse("a file of at most 16 MiB", "a larger one");
+  }
+  if (in.bad()) return refuse("a readable preset file", std::strerror(errno));
+  return load_preset_text(text, name, set_overrides);
+}
+
+}  // namespace overtop::app

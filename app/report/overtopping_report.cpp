@@ -1,0 +1,240 @@
+#include "app/report/overtopping_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "coastal/overtopping_rate.h"
+#include "coastal/weggel.h"
+
+namespace overtop::app {
+namespace {
+
+std::string num(double v, const char* format = "%.4g") {
+  char text[48];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+// A JSON number, or null for what is not finite (an empty window gives 0/0 ratios).
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+}  // namespace
+
+std::string steady_window_rule(const coastal::SteadyWindow& w, double ramp_time, double travel_distance) {
+  return "from the end of the paddle's ramp (" + num(ramp_time, "%.3g") + " s) + the wave front's travel from " +
+         "the paddle to the toe (" + num(std::max(0.0, travel_distance), "%.3g") + " m at the linear group " +
+         "velocity " + num(w.group_velocity, "%.3g") + " m/s for the paddle depth: " + num(w.travel_time, "%.3g") +
+         " s) + two periods, to the last whole period before the end of the run";
+}
+
+double OvertoppingReport::dimensionless_q() const {
+  return wave_height > 0.0 ? mean_q / std::sqrt(g * wave_height * wave_height * wave_height) : 0.0;
+}
+double OvertoppingReport::relative_freeboard() const { return wave_height > 0.0 ? crest_freeboard / wave_height : 0.0; }
+
+OvertoppingReport make_overtopping_report(const std::string& gate, const MeasuredOvertopping& measured,
+                                          const std::string& window_rule, const ToeConditions& toe,
+                                          const WeggelFormulaSpec& weggel) {
+  OvertoppingReport r;
+  r.gate = gate;
+  r.window_start = measured.window_start;
+  r.window_end = measured.window_end;
+  r.window_rule = window_rule;
+  r.waves = measured.waves;
+  r.volume_per_wave = measured.volume_per_wave;
+  r.mean_q = measured.mean_q;
+  r.wave_height = toe.wave_height;
+  r.wave_height_source = toe.wave_height_source;
+  r.wave_period = toe.wave_period;
+  r.crest_freeboard = toe.crest_freeboard;
+  r.toe_depth = toe.toe_depth;
+  r.slope = toe.slope;
+  r.g = toe.g;
+
+  // Regular waves into formulas fitted to irregular ones: Hm0 = H, T_m-1,0 = T (see
+  // eurotop_overtopping.h); the energy-equivalent Hm0 = sqrt(2) H is reported beside it.
+  coastal::EurotopConditions c;
+  c.hm0 = toe.wave_height;
+  c.tm10 = toe.wave_period;
+  c.crest_freeboard = toe.crest_freeboard;
+  c.toe_depth = toe.toe_depth;
+  c.cot_alpha = toe.slope;
+  c.g = toe.g;
+  r.eurotop = coastal::eurotop_mean_overtopping(c);
+  c.hm0 = std::sqrt(2.0) * toe.wave_height;
+  r.eurotop_energy_equivalent = coastal::eurotop_mean_overtopping(c);
+
+  // Weggel (1976) as ACES: H0 deshoaled from the toe, run-up by Ahrens & Titus from the toe
+  // height, no wind.
+  r.weggel_alpha = weggel.alpha.value_or(coastal::weggel_alpha_from_slope(toe.slope));
+  r.weggel_q0_star = weggel.q0_star.value_or(0.0);
+  if (toe.wave_height > 0.0 && toe.wave_period > 0.0 && toe.toe_depth > 0.0) {
+    r.weggel_deepwater_height = coastal::weggel_deepwater_height(toe.wave_height, toe.wave_period, toe.toe_depth, toe.g);
+    r.weggel_runup = coastal::ahrens_titus_runup(toe.wave_height, toe.wave_period, toe.toe_depth, toe.slope, toe.g);
+  }
+  std::string alpha_source = weggel.alpha ? "alpha from the preset" : "alpha from ACES's slope approximation 0.06 - 0.0143 ln(sin theta)";
+  if (weggel.q0_star && r.weggel_deepwater_height > 0.0) {
+    coastal::WeggelInputs in;
+    in.deepwater_height = r.weggel_deepwater_height;
+    in.freeboard = toe.crest_freeboard;
+    in.runup = r.weggel_runup;
+    in.q0_star = *weggel.q0_star;
+    in.alpha = r.weggel_alpha;
+    in.cot_theta = toe.slope;
+    in.g = toe.g;
+    r.weggel_q = coastal::weggel_regular(in);
+    r.weggel_source = "Q*0 from the preset: " + weggel.source + "; " + alpha_source;
+  } else {
+    r.weggel_source = "no Weggel q: Q*0 not given (overtopping_formulas.weggel.q0_star; SPM 1984 figs 7-24..7-34, "
+                      "not public); " + alpha_source;
+  }
+  return r;
+}
+
+nlohmann::json overtopping_json(const OvertoppingReport& r) {
+  nlohmann::json j;
+  j["gate"] = r.gate;
+  j["window_start_s"] = r.window_start;
+  j["window_end_s"] = r.window_end;
+  j["window_rule"] = r.window_rule;
+  j["waves"] = r.waves;
+  j["volume_per_wave_m3_per_m"] = r.volume_per_wave;
+  j["mean_q_m3_per_s_per_m"] = r.mean_q;
+  j["mean_q_l_per_s_per_m"] = r.mean_q * 1000.0;
+  j["wave_height_m"] = r.wave_height;
+  j["wave_height_source"] = r.wave_height_source;
+  j["wave_period_s"] = r.wave_period;
+  j["crest_freeboard_m"] = r.crest_freeboard;
+  j["toe_depth_m"] = r.toe_depth;
+  j["structure_slope_cot"] = r.slope;
+  j["gravity_m_per_s2"] = r.g;
+  j["dimensionless_q"] = finite_or_null(r.dimensionless_q());
+  j["relative_freeboard"] = finite_or_null(r.relative_freeboard());
+  j["conventions"] = "regular waves: Hm0 = H, T_m-1,0 = T";
+  j["eurotop"] = {{"equation", r.eurotop.equation},
+                  {"q_m3_per_s_per_m", finite_or_null(r.eurotop.q)},
+                  {"q_lower", finite_or_null(r.eurotop.q_lower)},
+                  {"q_upper", finite_or_null(r.eurotop.q_upper)},
+                  {"dimensionless_q", finite_or_null(r.eurotop.dimensionless)},
+                  {"note", r.eurotop.note},
+                  {"q_energy_equivalent_hm0_m3_per_s_per_m", finite_or_null(r.eurotop_energy_equivalent.q)}};
+  j["weggel"] = {{"q_m3_per_s_per_m", r.weggel_q ? nlohmann::json(*r.weggel_q) : nlohmann::json(nullptr)},
+                 {"Q0_star", r.weggel_q0_star > 0.0 ? nlohmann::json(r.weggel_q0_star) : nlohmann::json(nullptr)},
+                 {"alpha", r.weggel_alpha},
+                 {"source", r.weggel_source},
+                 {"deepwater_height_m", r.weggel_deepwater_height},
+                 {"runup_m", r.weggel_runup},
+                 {"dimensionless_q", r.weggel_q && r.wave_height > 0.0
+                                         ? finite_or_null(*r.weggel_q / std::sqrt(r.g * std::pow(r.wave_height, 3)))
+                                         : nlohmann::json(nullptr)}};
+  return j;
+}
+
+std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, const std::string& case_name) {
+  std::ostringstream s;
+  s << "# Overtopping — " << case_name << "\n\n"
+    << "Measured by the SPH run's overtopping gate(s), beside **empirical formulas** for the same conditions "
+       "(EurOtop 2018 mean discharge; SPM/Weggel 1976 as ACES implements it). The formulas are fits to "
+       "laboratory data, not measurements of this case.\n\n";
+  for (const OvertoppingReport& r : reports) {
+    s << "## Gate `" << r.gate << "`\n\n"
+      << "| quantity | value |\n|---|---|\n"
+      << "| steady window | " << num(r.window_start) << " – " << num(r.window_end) << " s (" << r.waves
+      << " whole waves) |\n"
+      << "| volume per wave | " << num(r.volume_per_wave) << " m³/m |\n"
+      << "| mean q | " << num(r.mean_q) << " m³/s per m = " << num(1000.0 * r.mean_q) << " l/s per m |\n"
+      << "| wave height H | " << num(r.wave_height) << " m (" << r.wave_height_source << ") |\n"
+      << "| period T | " << num(r.wave_period) << " s |\n"
+      << "| crest freeboard Rc | " << num(r.crest_freeboard) << " m |\n"
+      << "| toe depth h | " << num(r.toe_depth) << " m |\n"
+      << "| structure | " << (r.slope > 0.0 ? "smooth slope 1:" + num(r.slope, "%.3g") : std::string("vertical wall"))
+      << " |\n"
+      << "| Rc/H | " << num(r.relative_freeboard()) << " |\n"
+      << "| q/sqrt(g H³) | " << num(r.dimensionless_q()) << " |\n\n"
+      << "| empirical formula | q [m³/s per m] | band | notes |\n|---|---|---|---|\n"
+      << "| EurOtop (2018) eq " << r.eurotop.equation << " | " << num(r.eurotop.q) << " | " << num(r.eurotop.q_lower)
+      << " – " << num(r.eurotop.q_upper) << " (±1σ of the coefficients) | " << r.eurotop.note << " |\n"
+      << "| EurOtop, energy-equivalent Hm0 = √2·H | " << num(r.eurotop_energy_equivalent.q) << " | "
+      << num(r.eurotop_energy_equivalent.q_lower) << " – " << num(r.eurotop_energy_equivalent.q_upper)
+      << " | sensitivity to the Hm0 convention |\n"
+      << "| SPM/Weggel (1976), ACES | " << (r.weggel_q ? num(*r.weggel_q) : std::string("–")) << " | – | Q*0 = "
+      << (r.weggel_q0_star > 0.0 ? num(r.weggel_q0_star) : std::string("not given")) << ", α = " << num(r.weggel_alpha)
+      << ", H0 = " << num(r.weggel_deepwater_height) << " m, run-up R = " << num(r.weggel_runup) << " m; "
+      << r.weggel_source << " |\n\n";
+    if (r.waves == 0)
+      s << "**No whole wave in the steady window**: the run ends before " << num(r.window_start + r.wave_period)
+        << " s, so nothing was measured; lengthen `duration`.\n\n";
+    else if (r.eurotop.q > 0.0)
+      s << "Measured q over EurOtop's mean: " << num(r.mean_q / r.eurotop.q, "%.3g") << ".\n\n";
+    s << "Steady window: " << r.window_rule << ".\n\n";
+  }
+  s << "## Conventions\n\n"
+    << "- EurOtop's formulas are written for irregular waves (spectral Hm0 and T_m-1,0 at the toe). These runs "
+       "have regular waves, so **Hm0 = H** (the regular wave height) and **T_m-1,0 = T** (its period). For a "
+       "sine wave the energy-equivalent spectral height is 4·sqrt(m0) = √2·H; the table gives that value too, "
+       "to show how much the choice matters. Either way the comparison is an order-of-magnitude check.\n"
+    << "- H is the incident height from the Mansard & Funke (1980) separation when the run has three gauges for "
+       "it, otherwise the preset's target height at the paddle; no shoaling correction is made between there "
+       "and the toe.\n"
+    << "- The ±1σ band moves a and b together by one standard deviation the way that raises (a + σa, b − σb) "
+       "or lowers (a − σa, b + σb) q, as the reference CSV's design columns do.\n"
+    << "- Smooth slopes: the smaller of eqs 5.10 and 5.11; vertical walls: 7.1 when h/Hm0 > 4, else 7.5 "
+       "(h²/(Hm0 L_m-1,0) >= 0.23) or 7.7/7.8 (impulsive); all influence factors γ = 1.\n"
+    << "- Weggel: H0 deshoaled from the toe by linear theory, run-up on an infinitely high smooth slope by "
+       "Ahrens & Titus (1985), no wind (Cw = 1).\n";
+  return s.str();
+}
+
+std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& spec,
+                                                       const std::vector<GateRecord>& gates,
+                                                       const nlohmann::json& metrics, double end_time,
+                                                       const WeggelFormulaSpec& weggel) {
+  std::vector<OvertoppingReport> reports;
+  if (!spec.structure || spec.waves.type != solver::WaveType::Regular || !(spec.waves.period > 0.0)) return reports;
+  const solver::StructureSpec& st = *spec.structure;
+  const double g = spec.gravity.norm();
+  const double period = spec.waves.period;
+  const double ramp = spec.waves.start_time + (spec.waves.ramp_time < 0.0 ? 2.0 * period : spec.waves.ramp_time);
+  const double travel = st.toe_x - spec.waves.paddle_x;
+  const coastal::SteadyWindow window = coastal::steady_window(ramp, travel, period, spec.waves.depth, end_time, g);
+  const std::string window_rule = steady_window_rule(window, ramp, travel);
+
+  ToeConditions toe;
+  toe.wave_period = period;
+  toe.crest_freeboard = st.crest_height;
+  toe.toe_depth = st.still_water_level - st.bed_level;
+  toe.slope = st.kind == solver::StructureKind::SlopingWall ? st.slope : 0.0;
+  toe.g = g;
+  toe.wave_height = spec.waves.height;
+  toe.wave_height_source = "target height at the paddle: the run has no Mansard & Funke gauges";
+  if (metrics.contains("reflection")) {
+    const nlohmann::json& refl = metrics["reflection"];
+    const double incident = refl.value("incident_height_m", 0.0);
+    if (refl.value("ok", false) && incident > 0.0) {
+      toe.wave_height = incident;
+      toe.wave_height_source = "incident height from Mansard & Funke (1980), gauges " + refl["gauges"].dump();
+    } else {
+      toe.wave_height_source = "target height at the paddle: the Mansard & Funke separation failed";
+    }
+  }
+
+  for (const solver::ProbeSpec& p : spec.probes) {
+    if (p.type != solver::ProbeType::OvertoppingGate) continue;
+    for (const GateRecord& g_rec : gates) {
+      if (g_rec.name != p.name) continue;
+      const coastal::OvertoppingRate rate =
+          coastal::overtopping_rate(g_rec.t, g_rec.volume, period, window.start, window.end);
+      MeasuredOvertopping m;
+      m.window_start = rate.window_start;
+      m.window_end = rate.window_end;
+      m.volume_per_wave = rate.volume_per_wave;
+      m.mean_q = rate.mean_discharge;
+      m.waves = rate.waves;
+      reports.push_back(make_overtopping_report(p.name, m, window_rule, toe, weggel));
+    }
+  }
+  return reports;
+}
+
+}  // namespace overtop::app

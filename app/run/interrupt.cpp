@@ -1,0 +1,22 @@
+#include "app/run/interrupt.h"
+
+#include <csignal>
+
+namespace overtop::app {
+
+namespace {
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_signal(int) { g_interrupted.store(true); }
+}  // namespace
+
+void install_interrupt_handler() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+std::atomic<bool>& interrupt_flag() { return g_interrupted; }
+
+}  // namespace overtop::app

@@ -1,0 +1,60 @@
+#pragma once
+// The render thread: owns the OSMesa and ImGui contexts (through FrameRenderer) and the video
+// encoder for its whole life; pops snapshots, draws, writes PNG/MP4/VTK, gives buffers back.
+// An error on this thread closes the queue (so the solver stops) and is rethrown by join().
+// `compare` hands it one queue per member: each frame pops one snapshot from every queue and
+// draws them side by side, so one GL context and one encoder serve all members.
+#include <condition_variable>
+#include <exception>
+#include <filesystem>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/preset/output_spec.h"
+#include "app/run/snapshot_queue.h"
+#include "render/render_spec.h"
+
+namespace overtop::app {
+
+struct FrameJob {
+  std::filesystem::path run_dir;
+  OutputSpec output;
+  render::RenderSpec render;  // range resolved
+  std::vector<render::OverlayInfo> overlays;  // one per queue, in queue order
+  std::string video_name = "video.mp4";       // in run_dir
+};
+
+class RenderThread {
+ public:
+  // Starts the thread and waits until the renderer and encoder are open, so a video file that
+  // cannot be written fails before anything is simulated (rethrown here).
+  RenderThread(FrameJob job, SnapshotQueue& queue);
+  /// Several queues (compare members), drawn side by side; VTK needs exactly one queue.
+  RenderThread(FrameJob job, std::vector<SnapshotQueue*> queues);
+  ~RenderThread();
+  RenderThread(const RenderThread&) = delete;
+  RenderThread& operator=(const RenderThread&) = delete;
+
+  // Waits for the queue to drain and the video to be finalised; rethrows the thread's error.
+  void join();
+  int frames() const { return frames_; }
+  std::string warning() const;
+
+ private:
+  void run();
+  void close_queues();
+
+  FrameJob job_;
+  std::vector<SnapshotQueue*> queues_;
+  std::thread thread_;
+  std::mutex mutex_;
+  std::condition_variable opened_cv_;
+  bool opened_ = false;
+  std::exception_ptr error_;
+  std::string warning_;
+  int frames_ = 0;
+};
+
+}  // namespace overtop::app

@@ -1,0 +1,61 @@
+#pragma once
+// What a run writes at each output instant besides frames: one CSV per probe
+// (probes/<name>.csv) and diagnostics.csv, plus the time averages of the noise metrics over
+// the window the preset states, for summary.json.
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/io/csv_writer.h"
+#include "app/report/overtopping_report.h"
+#include "solver/probes/noise_diagnostics.h"
+#include "coastal/reflection_analysis.h"
+#include "solver/probes/wave_breaking.h"
+#include "solver/simulation.h"
+
+namespace overtop::app {
+
+class RunRecorder {
+ public:
+  RunRecorder(const std::filesystem::path& run_dir, const solver::Simulation& sim);
+  // One row in every CSV, stamped with the simulation's own time. Also returns the probe
+  // read-outs for the overlay.
+  std::vector<solver::ProbeReading> record(solver::Simulation& sim, const solver::StepReport& last);
+  // Averages over the noise window and end-of-run numbers, for summary.json "metrics"; with
+  // reflection_analysis gauges also "reflection" (Mansard & Funke incident/reflected heights).
+  nlohmann::json metrics() const;
+  // Each overtopping_gate's cumulative volume at every output instant, for the overtopping report.
+  const std::vector<GateRecord>& gate_records() const { return gate_records_; }
+
+ private:
+  struct Average {
+    double sum = 0.0;
+    int count = 0;
+    void add(double v) { sum += v; ++count; }
+    double mean() const { return count ? sum / count : 0.0; }
+  };
+  std::vector<std::unique_ptr<CsvWriter>> probe_csvs_;
+  std::unique_ptr<CsvWriter> diagnostics_csv_;
+  solver::NoiseSettings noise_settings_;
+  double window_start_;
+  double window_end_ = 0.0;
+  Average velocity_noise_, pressure_noise_, detached_, level_rms_, kinetic_energy_;
+  double initial_volume_ = -1.0, last_volume_ = 0.0;
+  std::size_t initial_particles_ = 0, last_particles_ = 0;
+  double max_speed_in_window_ = 0.0;
+
+  // Wavemaker: paddle.csv, and the records of the Mansard & Funke gauges (solver::ReflectionAnalysisSpec).
+  std::unique_ptr<CsvWriter> paddle_csv_;
+  std::vector<std::size_t> reflection_probes_;  // indices into the simulation's probes
+  std::vector<coastal::GaugeRecord> reflection_records_;
+  solver::ReflectionAnalysisSpec reflection_;
+  std::unique_ptr<solver::BreakingDetector> breaking_;  // cases with a wavemaker
+  // Overtopping gates: index into the simulation's probes, column of `volume`, and the series.
+  std::vector<std::size_t> gate_probes_, gate_columns_;
+  std::vector<GateRecord> gate_records_;
+  double wave_depth_ = 0.0, wave_period_ = 0.0, gravity_ = 9.81, end_time_ = 0.0;
+};
+
+}  // namespace overtop::app
