@@ -57,16 +57,6 @@ const ColormapLut& colormap_lut(Colormap map) {
   return viridis;
 }
 
-const char* colormap_name(Colormap map) {
-  switch (map) {
-    case Colormap::Viridis: return "viridis";
-    case Colormap::Cividis: return "cividis";
-    case Colormap::Turbo: return "turbo";
-    case Colormap::Diverging: return "diverging";
-  }
-  return "?";
-}
-
 Colormap default_colormap(solver::Field field) {
   switch (field) {
     case solver::Field::DensityError:

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "render/render_spec.h"
+#include "solver/enum_names.h"
 #include "solver/snapshot.h"
 
 namespace overtop::render {
@@ -36,8 +37,12 @@ class ColormapLut {
 
 /// The embedded table of `map`, parsed once (immutable afterwards, safe from any thread).
 const ColormapLut& colormap_lut(Colormap map);
+/// Preset spelling of each map (solver/enum_names.h's form, for the loader, the GUI and scripts).
+inline constexpr std::array kColormapNames{
+    solver::EnumName<Colormap>{Colormap::Viridis, "viridis"}, solver::EnumName<Colormap>{Colormap::Cividis, "cividis"},
+    solver::EnumName<Colormap>{Colormap::Turbo, "turbo"}, solver::EnumName<Colormap>{Colormap::Diverging, "diverging"}};
 /// Preset spelling: "viridis", "cividis", "turbo", "diverging".
-const char* colormap_name(Colormap map);
+inline const char* colormap_name(Colormap map) { return solver::name_of(kColormapNames, map).data(); }
 /// Diverging for signed fields (density error, vorticity), viridis for the others.
 Colormap default_colormap(solver::Field field);
 

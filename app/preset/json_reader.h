@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/preset/problem.h"
+#include "solver/enum_names.h"
 
 namespace overtop::app {
 
@@ -127,6 +128,14 @@ class JsonObject {
       if (options[i].second == fallback) fallback_index = i;
     }
     return options[choice_index(key, names, fallback_index)].second;
+  }
+
+  /// One of an enum's names (solver/enum_names.h).
+  template <class E, std::size_t N>
+  E choice(std::string_view key, E fallback, const std::array<solver::EnumName<E>, N>& table) {
+    std::vector<std::pair<std::string, E>> options;
+    for (const solver::EnumName<E>& e : table) options.emplace_back(std::string(e.name), e.value);
+    return choice(key, fallback, options);
   }
 
   /// A nested object; absent gives an empty one, so its getters return their fallbacks.

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "app/preset/json_reader.h"
+#include "render/colormap.h"
 #include "solver/probes/wave_gauge.h"
 #include "solver/snapshot.h"
 #include "solver/spec_check.h"
@@ -166,12 +167,10 @@ void read_geometry(JsonObject root, solver::CaseSpec& spec) {
 void read_solver(JsonObject root, solver::SolverSpec& s) {
   using namespace solver;
   JsonObject obj = root.object("solver");
-  s.scheme = obj.choice("scheme", s.scheme, {{"wcsph", SchemeKind::Wcsph}, {"isph", SchemeKind::Isph}});
-  s.kernel = obj.choice("kernel", s.kernel,
-                        {{"wendland_c2", KernelKind::WendlandC2}, {"cubic_spline", KernelKind::CubicSpline}});
+  s.scheme = obj.choice("scheme", s.scheme, kSchemeNames);
+  s.kernel = obj.choice("kernel", s.kernel, kKernelNames);
   s.h_over_dr0 = obj.number("h_over_dr0", s.h_over_dr0);
-  s.integrator = obj.choice("integrator", s.integrator,
-                            {{"symplectic", IntegratorKind::Symplectic}, {"verlet", IntegratorKind::Verlet}});
+  s.integrator = obj.choice("integrator", s.integrator, kIntegratorNames);
   s.verlet_euler_every = obj.integer("verlet_euler_every", s.verlet_euler_every);
   s.cfl = obj.number("cfl", s.cfl);
   s.c0 = obj.number("c0", s.c0);
@@ -181,24 +180,16 @@ void read_solver(JsonObject root, solver::SolverSpec& s) {
   JsonObject diffusion = obj.object("density_diffusion");
   s.density_diffusion.enabled = diffusion.boolean("enabled", s.density_diffusion.enabled);
   s.density_diffusion.delta = diffusion.number("delta", s.density_diffusion.delta);
-  s.viscosity = obj.choice("viscosity", s.viscosity,
-                           {{"laminar_sps", ViscosityModel::LaminarSps}, {"artificial", ViscosityModel::Artificial}});
+  s.viscosity = obj.choice("viscosity", s.viscosity, kViscosityNames);
   s.alpha = obj.number("alpha", s.alpha);
   JsonObject ppe = obj.object("ppe");
-  s.ppe.source = ppe.choice("source", s.ppe.source,
-                            {{"divergence_free", PpeSource::DivergenceFree},
-                             {"density_invariant", PpeSource::DensityInvariant},
-                             {"mixed", PpeSource::Mixed}});
+  s.ppe.source = ppe.choice("source", s.ppe.source, kPpeSourceNames);
   s.ppe.mix = ppe.number("mix", s.ppe.mix);
   s.ppe.tolerance = ppe.number("tolerance", s.ppe.tolerance);
   s.ppe.max_iterations = ppe.integer("max_iterations", s.ppe.max_iterations);
   s.ppe.dirichlet_threshold = ppe.number("dirichlet_threshold", s.ppe.dirichlet_threshold);
-  s.ppe.preconditioner = ppe.choice("preconditioner", s.ppe.preconditioner,
-                                    {{"incomplete_lut", PpePreconditioner::IncompleteLut},
-                                     {"diagonal", PpePreconditioner::Diagonal}});
-  s.ppe.free_surface = ppe.choice("free_surface", s.ppe.free_surface,
-                                  {{"extrapolated", FreeSurfacePressure::Extrapolated},
-                                   {"particle", FreeSurfacePressure::AtParticle}});
+  s.ppe.preconditioner = ppe.choice("preconditioner", s.ppe.preconditioner, kPreconditionerNames);
+  s.ppe.free_surface = ppe.choice("free_surface", s.ppe.free_surface, kFreeSurfacePressureNames);
   JsonObject shifting = obj.object("shifting");
   s.shifting.enabled = shifting.boolean("enabled", s.shifting.enabled);
   s.shifting.coefficient = shifting.number("coefficient", s.shifting.coefficient);
@@ -207,8 +198,7 @@ void read_solver(JsonObject root, solver::SolverSpec& s) {
 void read_physics(JsonObject root, solver::CaseSpec& spec) {
   using namespace solver;
   JsonObject turbulence = root.object("turbulence");
-  spec.turbulence.model = turbulence.choice("model", spec.turbulence.model,
-                                            {{"sps", TurbulenceModel::Sps}, {"none", TurbulenceModel::None}});
+  spec.turbulence.model = turbulence.choice("model", spec.turbulence.model, kTurbulenceNames);
   spec.turbulence.cs = turbulence.number("cs", spec.turbulence.cs);
 
   SurfaceViscositySpec& sv = spec.surface_viscosity;
@@ -217,9 +207,7 @@ void read_physics(JsonObject root, solver::CaseSpec& spec) {
   sv.nu = obj.optional_number("nu");
   sv.coefficient = obj.optional_number("coefficient");
   sv.reference_depth = obj.number("reference_depth", sv.reference_depth);
-  sv.criterion = obj.choice("criterion", sv.criterion,
-                            {{"kernel_sum", SurfaceCriterion::KernelSum},
-                             {"position_divergence", SurfaceCriterion::PositionDivergence}});
+  sv.criterion = obj.choice("criterion", sv.criterion, kSurfaceCriterionNames);
   Point ramp = obj.point("ramp", {sv.ramp_full, sv.ramp_none});
   sv.ramp_full = ramp[0];
   sv.ramp_none = ramp[1];
@@ -237,10 +225,6 @@ void read_physics(JsonObject root, solver::CaseSpec& spec) {
 void read_probes(JsonObject root, const std::filesystem::path& preset_dir, solver::CaseSpec& spec,
                  std::vector<ProbeReference>& references) {
   using solver::ProbeType;
-  const std::vector<std::pair<std::string, ProbeType>> types = {
-      {"surge_front", ProbeType::SurgeFront}, {"pressure", ProbeType::Pressure},
-      {"wave_gauge", ProbeType::WaveGauge},   {"overtopping_gate", ProbeType::OvertoppingGate},
-      {"runup", ProbeType::Runup}};
   for (JsonObject obj : root.objects("probes")) {
     solver::ProbeSpec probe;
     obj.require("name", "a name (it names probes/<name>.csv)");
@@ -249,11 +233,8 @@ void read_probes(JsonObject root, const std::filesystem::path& preset_dir, solve
       obj.add_problem("name", "a name of letters, digits, \"_\", \"-\" or \".\" (it names probes/<name>.csv)",
                       json_quoted(probe.name));
     obj.require("type", "one of \"surge_front\", \"pressure\", \"wave_gauge\", \"overtopping_gate\", \"runup\"");
-    std::vector<std::string> type_names;
-    for (const auto& t : types) type_names.push_back(t.first);
-    const std::size_t type = obj.choice_index("type", type_names, 1);
-    probe.type = types[type].second;
-    const std::string a = "a " + type_names[type] + " probe";
+    probe.type = obj.choice("type", ProbeType::Pressure, solver::kProbeTypeNames);
+    const std::string a = "a " + std::string(solver::name_of(solver::kProbeTypeNames, probe.type)) + " probe";
     const bool at_point = probe.type == ProbeType::Pressure || probe.type == ProbeType::SurgeFront;
     const bool at_x = probe.type == ProbeType::WaveGauge || probe.type == ProbeType::OvertoppingGate;
     if (at_point) {
@@ -316,9 +297,7 @@ void read_waves(JsonObject root, const std::filesystem::path& preset_dir, solver
   using solver::WaveType;
   solver::WaveSpec& w = spec.waves;
   JsonObject obj = root.object("waves");
-  w.type = obj.choice("type", w.type,
-                      {{"none", WaveType::None}, {"regular", WaveType::Regular}, {"solitary", WaveType::Solitary},
-                       {"jonswap", WaveType::Jonswap}, {"file", WaveType::File}});
+  w.type = obj.choice("type", w.type, solver::kWaveTypeNames);
   if (w.type == WaveType::None) {
     for (const char* key : {"height", "period", "depth", "ramp_time", "absorption", "absorption_drift_time",
                             "paddle_x", "paddle_top", "paddle_layers", "start_time", "gamma", "seed",
@@ -404,7 +383,7 @@ void read_structure(JsonObject root, solver::CaseSpec& spec) {
   JsonObject obj = root.object("structure");
   solver::StructureSpec s;
   obj.require("type", "\"vertical\" or \"sloping\"");
-  s.kind = obj.choice("type", s.kind, {{"vertical", StructureKind::VerticalWall}, {"sloping", StructureKind::SlopingWall}});
+  s.kind = obj.choice("type", s.kind, solver::kStructureNames);
   obj.require("toe_x", "the x of the structure's toe (m)");
   s.toe_x = obj.number("toe_x", s.toe_x);
   obj.require("bed_level", "the y of the bed at the toe (m)");
@@ -453,10 +432,7 @@ void read_output(JsonObject root, double duration, OutputSpec& out) {
     fields.emplace_back(solver::field_name(field), field);
   }
   out.render.field = obj.choice("field", out.render.field, fields);
-  using render::Colormap;
-  out.render.colormap = obj.choice("colormap", out.render.colormap,
-                                   {{"viridis", Colormap::Viridis}, {"cividis", Colormap::Cividis},
-                                    {"turbo", Colormap::Turbo}, {"diverging", Colormap::Diverging}});
+  out.render.colormap = obj.choice("colormap", out.render.colormap, render::kColormapNames);
   if (std::optional<Point> range = obj.optional_point("range")) {
     if (!((*range)[0] < (*range)[1]))
       obj.add_problem("range", "[min, max] with min < max (in the field's unit)",

@@ -13,6 +13,7 @@
 #include "app/run/snapshot_queue.h"
 #include "render/colormap.h"
 #include "render/default_range.h"
+#include "solver/enum_names.h"
 #include "solver/simulation.h"
 
 namespace overtop::app {
@@ -48,7 +49,7 @@ render::RenderSpec resolve_render_spec(const Preset& preset) {
 render::OverlayInfo overlay_info(const Preset& preset, const std::string& label) {
   render::OverlayInfo info;
   info.case_name = preset.spec.name;
-  info.scheme = preset.spec.solver.scheme == solver::SchemeKind::Isph ? "ISPH" : "WCSPH";
+  info.scheme = solver::label_of(solver::kSchemeNames, preset.spec.solver.scheme);
   info.surface_viscosity = preset.spec.surface_viscosity.enabled;
   info.label = label;
   return info;
@@ -113,7 +114,7 @@ void CaseRun::write_summary(int frames, double wall) const {
   const std::size_t fluid = state.fluid_count();
   nlohmann::json summary;
   summary["case"] = spec.name;
-  summary["scheme"] = spec.solver.scheme == solver::SchemeKind::Isph ? "isph" : "wcsph";
+  summary["scheme"] = solver::name_of(solver::kSchemeNames, spec.solver.scheme);
   summary["particles"] = {{"fluid", fluid}, {"wall", state.particles.size() - fluid}};
   summary["steps"] = state.step;
   summary["sim_time_s"] = state.time;
