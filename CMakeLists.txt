@@ -36,6 +36,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(fmt REQUIRED)
 
 add_subdirectory(coastal)
 add_subdirectory(solver)

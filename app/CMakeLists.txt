@@ -11,7 +11,7 @@ foreach(folder preset run io report compare)
 endforeach()
 add_library(overtop_app STATIC ${OVERTOP_APP_SOURCES})
 target_include_directories(overtop_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(overtop_app PUBLIC overtop_solver overtop_coastal nlohmann_json::nlohmann_json
+target_link_libraries(overtop_app PUBLIC overtop_solver overtop_coastal nlohmann_json::nlohmann_json fmt::fmt
                                   PRIVATE overtop_warnings overtop_sanitize)
 if(OVERTOP_BUILD_RENDER)
   target_link_libraries(overtop_app PUBLIC overtop_render)

@@ -41,5 +41,5 @@ set_source_files_properties(${IMGUI_OPENGL3_SOURCE} TARGET_DIRECTORY overtop_ren
   COMPILE_DEFINITIONS "IMGUI_IMPL_OPENGL_LOADER_CUSTOM;GL_GLEXT_PROTOTYPES"
   COMPILE_OPTIONS "-include;GL/gl.h;-include;GL/glext.h;-w")
 target_link_libraries(overtop_render PUBLIC overtop_solver
-                                     PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PkgConfig::IMGUI
+                                     PRIVATE PkgConfig::OSMESA PkgConfig::LIBAV PkgConfig::IMGUI fmt::fmt
                                              overtop_warnings overtop_sanitize)

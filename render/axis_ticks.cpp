@@ -1,7 +1,8 @@
 #include "render/axis_ticks.h"
 
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 namespace overtop::render {
 
@@ -9,9 +10,8 @@ namespace {
 
 const char* kSuperscriptDigits[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
 
-// Typographic minus instead of the hyphen printf gives.
-std::string with_minus_sign(const char* text) {
-  std::string s(text);
+// Typographic minus instead of the hyphen a number's text has.
+std::string with_minus_sign(std::string s) {
   if (!s.empty() && s[0] == '-') s.replace(0, 1, "\u2212");
   for (std::size_t at = s.find("e-"); at != std::string::npos; at = s.find("e-", at))
     s.replace(at + 1, 1, "\u2212");
@@ -37,16 +37,11 @@ std::string decade_label(int exponent) {
 }
 
 std::string tick_label(double value, double step) {
-  char buf[64];
   if (std::abs(value) < 1e-9 * step) value = 0.0;  // −0 and round-off at zero
   const double magnitude = std::max(std::abs(value), step);
-  if (magnitude >= 1e5 || step < 1e-4) {
-    std::snprintf(buf, sizeof buf, "%.3g", value);
-  } else {
-    const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, value);
-  }
-  return with_minus_sign(buf);
+  if (magnitude >= 1e5 || step < 1e-4) return with_minus_sign(fmt::format("{:.3g}", value));
+  const int decimals = std::max(0, static_cast<int>(std::ceil(-std::log10(step) - 1e-9)));
+  return with_minus_sign(fmt::format("{:.{}f}", value, decimals));
 }
 
 std::vector<Tick> linear_ticks(double lo, double hi, int target) {
@@ -80,9 +75,7 @@ std::vector<Tick> log_ticks(double lo, double hi) {
       if (!label_minor && m == 1) {
         label = decade_label(e);
       } else if (label_minor && (m == 1 || m == 2 || m == 5)) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%g", v);
-        label = with_minus_sign(buf);
+        label = with_minus_sign(fmt::format("{:g}", v));
       }
       ticks.push_back({v, label});
     }

@@ -5,7 +5,8 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <cstdio>
+
+#include <fmt/format.h>
 
 #include "render/axis_ticks.h"
 #include "render/imgui_layer.h"
@@ -47,20 +48,14 @@ std::string field_label(solver::Field field) {
 }
 
 std::string probe_text(const solver::ProbeReading& probe) {
-  char value[32];
-  std::snprintf(value, sizeof value, "%.4g", probe.value);
   // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, bug 105329) on a + chain here.
   std::string text = probe.label.empty() ? probe.name : probe.label;
-  text.append(" = ").append(value);
+  text.append(" = ").append(fmt::format("{:.4g}", probe.value));
   if (!probe.unit.empty()) text.append(" ").append(typeset_unit(probe.unit));
   return text;
 }
 
-std::string time_text(double time) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "t = %.3f s", time);
-  return buf;
-}
+std::string time_text(double time) { return fmt::format("t = {:.3f} s", time); }
 
 std::vector<float> Overlay::font_sizes(int height) { return {overlay_font_px(height)}; }
 

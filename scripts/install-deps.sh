@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libcli11-dev
+  nlohmann-json3-dev libcli11-dev libfmt-dev
   libosmesa6-dev mesa-common-dev libimgui-dev libstb-dev libglfw3-dev libx11-dev libxrandr-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   ffmpeg python3-vtk9 python3-numpy xvfb

@@ -1,7 +1,7 @@
-# The SPH library: Eigen, OpenMP and coastal/ (linear wave theory) only. No JSON, no GL, no files, no printing.
+# The SPH library: Eigen, OpenMP, coastal/ (linear wave theory) and {fmt} (messages) only. No JSON, no GL, no files, no printing.
 file(GLOB OVERTOP_SOLVER_SOURCES CONFIGURE_DEPENDS *.cpp probes/*.cpp)
 add_library(overtop_solver STATIC ${OVERTOP_SOLVER_SOURCES})
 target_include_directories(overtop_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(overtop_solver PUBLIC overtop_coastal Eigen3::Eigen OpenMP::OpenMP_CXX
-                                     PRIVATE overtop_warnings overtop_sanitize)
+                                     PRIVATE fmt::fmt overtop_warnings overtop_sanitize)
 target_link_libraries(overtop_solver INTERFACE overtop_sanitize)

@@ -7,36 +7,22 @@
 #include "probes/wave_gauge.h"
 #include "structure.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <optional>
 
 namespace overtop::solver {
 namespace {
 
-// Shortest text that reads back as the same double: -0.01 prints as "-0.01", as the user wrote it.
-std::string num(Real x) {
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
-
-// Three significant digits, for estimates.
-std::string approx(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3g", x);
-  return buffer;
-}
-
 // Built with += : "[" + std::string&& trips GCC 12's -Wrestrict false positive (bug 105329).
 std::string point(const Vec2& p) {
   std::string text = "[";
-  text += num(p.x());
+  text += fmt::format("{}", p.x());
   text += ", ";
-  text += num(p.y());
+  text += fmt::format("{}", p.y());
   return text + "]";
 }
 std::string box_text(const Box& b) { return point(b.min) + " to " + point(b.max); }
@@ -138,7 +124,7 @@ std::optional<std::string> wall_hit(const Block& block, const Vec2& a, const Vec
       const Real t = (p - a).dot(along);
       const Real side = (p - a).dot(right);
       if (t >= 0.0 && t <= length && side >= clearance && side < band)
-        return "the fluid point " + point(p) + " among the wall's particles, " + num(side) +
+        return "the fluid point " + point(p) + " among the wall's particles, " + fmt::format("{}", side) +
                " m on its right-hand side (a wall lays its layers on the right, walking from its"
                " first point to its last: reverse its points?)";
     }
@@ -178,7 +164,7 @@ class Checker {
     problems_.push_back({std::move(path), std::move(expected), std::move(found)});
   }
   void need(bool ok, const char* path, const char* expected, Real found) {
-    if (!ok) add(path, expected, num(found));
+    if (!ok) add(path, expected, fmt::format("{}", found));
   }
 
   void check_scalars() {
@@ -220,7 +206,7 @@ class Checker {
   void check_sound_speed() {
     Real c0 = spec_.solver.c0;
     if (c0 < 0.0) {
-      add("/solver/c0", "0 (automatic) or a number > 0 (m/s)", num(c0));
+      add("/solver/c0", "0 (automatic) or a number > 0 (m/s)", fmt::format("{}", c0));
       return;
     }
     if (c0 == 0.0) return;
@@ -228,9 +214,9 @@ class Checker {
     Real speed = std::sqrt(2.0 * spec_.gravity.norm() * std::max(height, 0.0));
     if (c0 < 10.0 * speed)
       add("/solver/c0",
-          "0 (automatic) or at least 10 sqrt(2 g H) = " + approx(10.0 * speed) + " m/s (H = " +
-              approx(height) + " m)",
-          num(c0));
+          "0 (automatic) or at least 10 sqrt(2 g H) = " + fmt::format("{:.3g}", 10.0 * speed) + " m/s (H = " +
+              fmt::format("{:.3g}", height) + " m)",
+          fmt::format("{}", c0));
   }
 
   void check_surface_viscosity() {
@@ -340,11 +326,11 @@ class Checker {
     double count = estimated_particle_count(spec_);
     if (count <= kMaxParticles) return true;
     add("/dr0",
-        "a spacing giving at most " + approx(kMaxParticles) + " particles (" +
-            approx(kMaxParticles * kBytesPerParticle / 1e9) + " GB at " + approx(kBytesPerParticle) +
+        "a spacing giving at most " + fmt::format("{:.3g}", kMaxParticles) + " particles (" +
+            fmt::format("{:.3g}", kMaxParticles * kBytesPerParticle / 1e9) + " GB at " + fmt::format("{:.3g}", kBytesPerParticle) +
             " B each)",
-        num(spec_.dr0) + " (about " + approx(count) + " particles, " +
-            approx(count * kBytesPerParticle / 1e9) + " GB)");
+        fmt::format("{}", spec_.dr0) + " (about " + fmt::format("{:.3g}", count) + " particles, " +
+            fmt::format("{:.3g}", count * kBytesPerParticle / 1e9) + " GB)");
     return false;
   }
 
@@ -373,7 +359,7 @@ class Checker {
       }
       if (hit)
         add(block.path,
-            "fluid on the open side of the walls (lattice points within dr0/2 = " + num(0.5 * spec_.dr0) +
+            "fluid on the open side of the walls (lattice points within dr0/2 = " + fmt::format("{}", 0.5 * spec_.dr0) +
                 " m of a wall are left out; none may lie among a wall's particle layers)",
             *hit);
     }
@@ -395,8 +381,8 @@ class Checker {
     const Real fluid_top = still_water_level(spec_);
     if (std::abs(s.still_water_level - fluid_top) > 0.5 * spec_.dr0)
       add("/structure/still_water_level",
-          "the still level of the fluid blocks (the top of the highest, " + num(fluid_top) + " m) within dr0/2",
-          num(s.still_water_level));
+          "the still level of the fluid blocks (the top of the highest, " + fmt::format("{}", fluid_top) + " m) within dr0/2",
+          fmt::format("{}", s.still_water_level));
     need(s.bed_level < s.still_water_level, "/structure/bed_level",
          "a bed below the still water level (m)", s.bed_level);
     const Real thickness = default_wall_layers(spec_) * spec_.dr0;
@@ -405,28 +391,28 @@ class Checker {
                             ? spec_.walls[static_cast<std::size_t>(host)].layers * spec_.dr0
                             : thickness;
     need(s.crest_width >= layers, "/structure/crest_width",
-         ("a number >= the wall's thickness " + approx(layers) + " m (layers x dr0)").c_str(), s.crest_width);
+         ("a number >= the wall's thickness " + fmt::format("{:.3g}", layers) + " m (layers x dr0)").c_str(), s.crest_width);
     need(s.basin_floor < crest_level(s), "/structure/basin_floor", "a floor below the crest (m)", s.basin_floor);
     need(s.basin_length >= 2.0 * layers, "/structure/basin_length",
-         ("a number >= twice the wall's thickness, " + approx(2.0 * layers) + " m").c_str(), s.basin_length);
+         ("a number >= twice the wall's thickness, " + fmt::format("{:.3g}", 2.0 * layers) + " m").c_str(), s.basin_length);
     if (problems_.size() != before || !domain_ok) return problems_.size() == before;
     const Box& d = spec_.domain;
     if (s.toe_x < d.min.x() || s.toe_x > d.max.x())
-      add("/structure/toe_x", "an x inside the domain [" + num(d.min.x()) + ", " + num(d.max.x()) + "] (m)",
-          num(s.toe_x));
+      add("/structure/toe_x", "an x inside the domain [" + fmt::format("{}", d.min.x()) + ", " + fmt::format("{}", d.max.x()) + "] (m)",
+          fmt::format("{}", s.toe_x));
     if (basin_end_x(s) + layers > d.max.x() + 1e-9)
       add("/structure/basin_length",
-          "a basin whose far wall and its layers end inside the domain (x <= " + num(d.max.x()) + " m)",
-          num(s.basin_length) + " (far wall at x = " + approx(basin_end_x(s)) + " m)");
+          "a basin whose far wall and its layers end inside the domain (x <= " + fmt::format("{}", d.max.x()) + " m)",
+          fmt::format("{}", s.basin_length) + " (far wall at x = " + fmt::format("{:.3g}", basin_end_x(s)) + " m)");
     if (!(crest_level(s) < d.max.y()))
-      add("/structure/crest_height", "a crest below the domain's top " + num(d.max.y()) + " m",
-          num(s.crest_height) + " (crest at y = " + approx(crest_level(s)) + " m)");
+      add("/structure/crest_height", "a crest below the domain's top " + fmt::format("{}", d.max.y()) + " m",
+          fmt::format("{}", s.crest_height) + " (crest at y = " + fmt::format("{:.3g}", crest_level(s)) + " m)");
     if (s.basin_floor - layers < d.min.y() - 1e-9)
-      add("/structure/basin_floor", "a floor whose layers lie inside the domain (y >= " + approx(d.min.y() + layers) + " m)",
-          num(s.basin_floor));
+      add("/structure/basin_floor", "a floor whose layers lie inside the domain (y >= " + fmt::format("{:.3g}", d.min.y() + layers) + " m)",
+          fmt::format("{}", s.basin_floor));
     if (s.bed_level - layers < d.min.y() - 1e-9)
-      add("/structure/bed_level", "a bed whose layers lie inside the domain (y >= " + approx(d.min.y() + layers) + " m)",
-          num(s.bed_level));
+      add("/structure/bed_level", "a bed whose layers lie inside the domain (y >= " + fmt::format("{:.3g}", d.min.y() + layers) + " m)",
+          fmt::format("{}", s.bed_level));
     return problems_.size() == before;
   }
 
@@ -467,12 +453,12 @@ class Checker {
       const Real L = coastal::wavelength(w.period, w.depth, g);
       const Real limit = 0.142 * std::tanh(2.0 * kPi * w.depth / L) * L;
       if (w.height > limit)
-        add("/waves/height", "a height below Miche's breaking limit 0.142 L tanh(kd) = " + approx(limit) +
-                                 " m (L = " + approx(L) + " m)",
-            num(w.height));
+        add("/waves/height", "a height below Miche's breaking limit 0.142 L tanh(kd) = " + fmt::format("{:.3g}", limit) +
+                                 " m (L = " + fmt::format("{:.3g}", L) + " m)",
+            fmt::format("{}", w.height));
     }
     if (w.type == WaveType::Solitary && w.height > 0.78 * w.depth)
-      add("/waves/height", "a solitary wave height <= 0.78 depth = " + approx(0.78 * w.depth) + " m", num(w.height));
+      add("/waves/height", "a solitary wave height <= 0.78 depth = " + fmt::format("{:.3g}", 0.78 * w.depth) + " m", fmt::format("{}", w.height));
     if (!domain_ok || !(spec_.dr0 > 0.0)) return;
     const Real still = still_water_level(spec_);
     const Real bed = still - w.depth;
@@ -482,17 +468,17 @@ class Checker {
     if (back < spec_.domain.min.x() || w.paddle_x + travel.forward > spec_.domain.max.x())
       add("/waves/paddle_x",
           "a paddle whose travel and " + std::to_string(layers) + " particle layers stay inside the domain (from " +
-              approx(travel.back) + " m back to " + approx(travel.forward) + " m forward)",
-          num(w.paddle_x) + " (reaches " + approx(back) + " m)");
+              fmt::format("{:.3g}", travel.back) + " m back to " + fmt::format("{:.3g}", travel.forward) + " m forward)",
+          fmt::format("{}", w.paddle_x) + " (reaches " + fmt::format("{:.3g}", back) + " m)");
     if (bed - layers * spec_.dr0 < spec_.domain.min.y() - 1e-9)
       add("/waves/depth",
-          "a depth whose bed (still level " + approx(still) + " m − depth) with its layers lies inside the domain",
-          num(w.depth));
+          "a depth whose bed (still level " + fmt::format("{:.3g}", still) + " m − depth) with its layers lies inside the domain",
+          fmt::format("{}", w.depth));
     const Real top = w.paddle_top > 0.0 ? w.paddle_top : spec_.domain.max.y();
     if (!(top > still) || top > spec_.domain.max.y() + 1e-9)
-      add("/waves/paddle_top", "0 (the domain's top) or a height above the still level " + approx(still) +
+      add("/waves/paddle_top", "0 (the domain's top) or a height above the still level " + fmt::format("{:.3g}", still) +
                                    " m, inside the domain",
-          num(w.paddle_top));
+          fmt::format("{}", w.paddle_top));
   }
 
   void check_damping_zone(bool domain_ok) {
@@ -500,12 +486,12 @@ class Checker {
     if (!z.enabled) return;
     need(z.strength > 0.0, "/damping_zone/strength", "a number > 0 (1/s)", z.strength);
     if (z.from_x == z.to_x)
-      add("/damping_zone", "from_x different from to_x (m)", "both " + num(z.from_x));
+      add("/damping_zone", "from_x different from to_x (m)", "both " + fmt::format("{}", z.from_x));
     if (!domain_ok) return;
     for (auto [key, x] : {std::pair<const char*, Real>{"/damping_zone/from_x", z.from_x}, {"/damping_zone/to_x", z.to_x}})
       if (x < spec_.domain.min.x() || x > spec_.domain.max.x())
-        add(key, "an x inside the domain [" + num(spec_.domain.min.x()) + ", " + num(spec_.domain.max.x()) + "] (m)",
-            num(x));
+        add(key, "an x inside the domain [" + fmt::format("{}", spec_.domain.min.x()) + ", " + fmt::format("{}", spec_.domain.max.x()) + "] (m)",
+            fmt::format("{}", x));
   }
 
   void check_reflection() {
@@ -524,7 +510,7 @@ class Checker {
     need(r.from_t >= 0.0 && r.from_t < spec_.duration, "/reflection_analysis/from_t",
          "a time in [0, duration) (s)", r.from_t);
     if (!(r.depth > 0.0) && !(spec_.waves.depth > 0.0))
-      add("/reflection_analysis/depth", "a number > 0 (m) when the case has no waves.depth", num(r.depth));
+      add("/reflection_analysis/depth", "a number > 0 (m) when the case has no waves.depth", fmt::format("{}", r.depth));
   }
 
   void check_probes(bool domain_ok) {
@@ -555,13 +541,13 @@ class Checker {
         case ProbeType::WaveGauge:
           if (domain_ok && !inside_domain(Vec2(probe.x, spec_.domain.min.y())))
             add(path + "/x",
-                "an x inside the domain [" + num(spec_.domain.min.x()) + ", " + num(spec_.domain.max.x()) +
+                "an x inside the domain [" + fmt::format("{}", spec_.domain.min.x()) + ", " + fmt::format("{}", spec_.domain.max.x()) +
                     "] (m)",
-                num(probe.x));
+                fmt::format("{}", probe.x));
           break;
       }
       if (probe.type == ProbeType::SurgeFront && probe.direction != 1.0 && probe.direction != -1.0)
-        add(path + "/direction", "1 (front runs to +x) or -1 (to -x)", num(probe.direction));
+        add(path + "/direction", "1 (front runs to +x) or -1 (to -x)", fmt::format("{}", probe.direction));
     }
   }
 
@@ -596,21 +582,16 @@ std::vector<SpecProblem> check(const CaseSpec& spec) { return Checker(spec).run(
 std::vector<SpecProblem> fill_warnings(const CaseSpec& spec) {
   std::vector<SpecProblem> warnings;
   const Real dr0 = spec.dr0;
-  auto g4 = [](Real x) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g", x);
-    return std::string(text);
-  };
   auto side = [&](Real length, const std::string& path, const char* what, const char* rows, const char* effect) {
     const long long cells = whole_cells(length, dr0);
     const Real shortfall = length - static_cast<Real>(cells) * dr0;
     if (shortfall <= 1e-6 * dr0 || cells < 1) return;
     warnings.push_back(
-        {path, std::string("a ") + what + " that is a whole number of dr0 = " + num(dr0) + " m (blocks fill whole " +
+        {path, std::string("a ") + what + " that is a whole number of dr0 = " + fmt::format("{}", dr0) + " m (blocks fill whole " +
                    rows + ")",
-         num(length) + " m, " + g4(length / dr0) + " " + rows + ": the fluid fills " + g4(cells * dr0) + " m, " +
-             g4(shortfall) + " m short" + effect + "; dr0 = " + g4(length / static_cast<Real>(cells + 1)) + " or " +
-             g4(length / static_cast<Real>(cells)) + " fills it"});
+         fmt::format("{}", length) + " m, " + fmt::format("{:.4g}", length / dr0) + " " + rows + ": the fluid fills " + fmt::format("{:.4g}", cells * dr0) + " m, " +
+             fmt::format("{:.4g}", shortfall) + " m short" + effect + "; dr0 = " + fmt::format("{:.4g}", length / static_cast<Real>(cells + 1)) + " or " +
+             fmt::format("{:.4g}", length / static_cast<Real>(cells)) + " fills it"});
   };
   for (std::size_t i = 0; i < spec.fluid.size(); ++i) {
     const FluidSpec& f = spec.fluid[i];

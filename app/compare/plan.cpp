@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <fmt/format.h>
+
 #include "solver/spec.h"
 
 namespace overtop::app {
@@ -143,19 +145,15 @@ std::vector<std::string> split_values(const std::string& list) {
 }
 
 std::string format_value(double v) {
-  char text[64];
   const double a = std::fabs(v);
-  if (a == 0.0 || (a >= 1e-2 && a < 1e4)) {
-    std::snprintf(text, sizeof text, "%.3g", v);
-    return text;
-  }
+  if (a == 0.0 || (a >= 1e-2 && a < 1e4)) return fmt::format("{:.3g}", v);
   int exponent = static_cast<int>(std::floor(std::log10(a)));
   double mantissa = v / std::pow(10.0, exponent);
   // Rounding to three digits can carry into the next decade (9.996e-4 → 10·10⁻⁴).
-  std::snprintf(text, sizeof text, "%.3g", mantissa);
-  if (std::fabs(std::strtod(text, nullptr)) >= 10.0) {
+  std::string text = fmt::format("{:.3g}", mantissa);
+  if (std::fabs(std::strtod(text.c_str(), nullptr)) >= 10.0) {
     ++exponent;
-    std::snprintf(text, sizeof text, "%.3g", mantissa / 10.0);
+    text = fmt::format("{:.3g}", mantissa / 10.0);
   }
   static const char* const kSuperscripts[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
   std::string power;

@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
+
+#include <fmt/format.h>
 
 namespace overtop::app {
 
@@ -38,16 +39,12 @@ nlohmann::json value_of(const nlohmann::json& summary, const std::string& key) {
 std::string number_text(const nlohmann::json& v) {
   if (!v.is_number()) return "–";
   if (v.is_number_integer() || v.is_number_unsigned()) return std::to_string(v.get<long long>());
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", v.get<double>());
-  return text;
+  return fmt::format("{:.4g}", v.get<double>());
 }
 
 std::string ratio_text(const nlohmann::json& r) {
   if (!r.is_number()) return "";
-  char text[32];
-  std::snprintf(text, sizeof text, " (×%.3g)", r.get<double>());
-  return text;
+  return fmt::format(" (×{:.3g})", r.get<double>());
 }
 
 std::string inline_code(const std::string& s) { return "`" + s + "`"; }
@@ -134,8 +131,7 @@ std::string compare_report_markdown(const nlohmann::json& report) {
     md << "\n";
   }
 
-  char window[64];
-  std::snprintf(window, sizeof window, "%g", report.value("noise_window_start_s", 0.0));
+  const std::string window = fmt::format("{:g}", report.value("noise_window_start_s", 0.0));
   md << "\n## How to read it\n\n"
      << "Each noise value is a time average over the preset's noise window (t ≥ " << window
      << " s, shaded on the charts) of what the member's `diagnostics.csv` holds at every output instant; "

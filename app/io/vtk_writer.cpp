@@ -2,7 +2,6 @@
 
 #include <bit>
 #include <cerrno>
-#include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <memory>
@@ -10,6 +9,8 @@
 #include <string>
 #include <system_error>
 #include <utility>
+
+#include <fmt/format.h>
 
 namespace overtop::app {
 namespace {
@@ -83,11 +84,7 @@ std::string array_name(solver::Field f) {
 }
 
 // Shortest text that reads back as the same double, so the .pvd times equal the snapshots'.
-std::string format_time(double t) {
-  char text[32];
-  const auto result = std::to_chars(text, text + sizeof text, t);
-  return std::string(text, result.ptr);
-}
+std::string format_time(double t) { return fmt::format("{}", t); }
 
 std::string polydata_file(const solver::Snapshot& s) {
   using solver::Field;
@@ -165,11 +162,7 @@ std::string polydata_file(const solver::Snapshot& s) {
   return xml;
 }
 
-std::string vtp_name(std::size_t index) {
-  char name[48];
-  std::snprintf(name, sizeof name, "particles_%06zu.vtp", index);
-  return name;
-}
+std::string vtp_name(std::size_t index) { return fmt::format("particles_{:06d}.vtp", index); }
 
 }  // namespace
 

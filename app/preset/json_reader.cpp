@@ -1,7 +1,6 @@
 #include "app/preset/json_reader.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -139,12 +138,6 @@ std::string child_pointer(const std::string& parent, std::string_view key) {
 
 std::string child_pointer(const std::string& parent, std::size_t index) {
   return parent + "/" + std::to_string(index);
-}
-
-std::string format_number(double x) {
-  char buffer[32];
-  auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
 }
 
 std::string json_quoted(std::string_view text) { return dump(json(std::string(text))); }

@@ -37,9 +37,6 @@ std::string child_pointer(const std::string& parent, std::size_t index);
 /// (shortened when long).
 std::string describe(const nlohmann::json& value);
 
-/// Shortest text that reads back as `x`: format_number(-0.01) == "-0.01", format_number(3) == "3".
-std::string format_number(double x);
-
 /// A string in JSON quotes: json_quoted("abc") == "\"abc\"".
 std::string json_quoted(std::string_view text);
 

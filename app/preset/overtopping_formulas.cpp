@@ -1,5 +1,7 @@
 #include "app/preset/overtopping_formulas.h"
 
+#include <fmt/format.h>
+
 #include "app/preset/json_reader.h"
 
 namespace overtop::app {
@@ -11,10 +13,10 @@ void read_overtopping_formulas(JsonObject root, OvertoppingFormulasSpec& spec) {
   s.q0_star = w.optional_number("q0_star");
   if (s.q0_star && !(*s.q0_star > 0.0))
     w.add_problem("q0_star", "a number > 0 (Weggel's Q*0, read from SPM 1984 figs 7-24..7-34)",
-                  format_number(*s.q0_star));
+                  fmt::format("{}", *s.q0_star));
   s.alpha = w.optional_number("alpha");
   if (s.alpha && !(*s.alpha > 0.0))
-    w.add_problem("alpha", "a number > 0 (Weggel's alpha)", format_number(*s.alpha));
+    w.add_problem("alpha", "a number > 0 (Weggel's alpha)", fmt::format("{}", *s.alpha));
   s.source = w.string("source", "");
   // A number with no source is a number nobody can check.
   if ((s.q0_star || s.alpha) && s.source.empty())

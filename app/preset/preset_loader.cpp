@@ -6,10 +6,11 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include "app/preset/json_reader.h"
 #include "render/colormap.h"
@@ -30,9 +31,9 @@ Vec2 vec(const Point& p) { return Vec2(p[0], p[1]); }
 
 std::string point_text(const Point& p) {
   std::string text = "[";  // += rather than "[" + …: GCC 12 -Wrestrict false positive (bug 105329)
-  text += format_number(p[0]);
+  text += fmt::format("{}", p[0]);
   text += ", ";
-  text += format_number(p[1]);
+  text += fmt::format("{}", p[1]);
   return text + "]";
 }
 
@@ -116,7 +117,7 @@ std::optional<std::string> apply_override(json& doc, const Override& o, std::vec
 
 // Problems the loader itself finds in a value it read (ranges that are not the solver's business).
 void need(JsonObject& obj, std::string_view key, bool ok, const std::string& expected, double found) {
-  if (!ok) obj.add_problem(key, expected, format_number(found));
+  if (!ok) obj.add_problem(key, expected, fmt::format("{}", found));
 }
 
 bool is_safe_name(const std::string& name) {
@@ -415,7 +416,7 @@ void read_output(JsonObject root, double duration, OutputSpec& out) {
   constexpr double kMaxInstants = 1e6;
   if (out.fps > 0.0 && out.playback > 0.0 && duration > 0.0 && duration / out.interval() > kMaxInstants)
     obj.add_problem("fps", "at most 1e+06 output instants (duration x fps / playback)",
-                    format_number(out.fps) + " (" + format_number(std::ceil(duration / out.interval())) +
+                    fmt::format("{}", out.fps) + " (" + fmt::format("{}", std::ceil(duration / out.interval())) +
                         " instants)");
   for (const char* key : {"width", "height"}) {
     int& size = std::string_view(key) == "width" ? out.width : out.height;
@@ -479,12 +480,9 @@ std::optional<Problem> memory_problem(const solver::CaseSpec& spec, const std::s
   const double count = solver::estimated_particle_count(spec);
   const double bytes = count * solver::kBytesPerParticle;
   if (bytes <= limit) return std::nullopt;
-  char expected[160], found[160];
-  std::snprintf(expected, sizeof expected, "a spacing whose particles fit in half this machine's memory (%.3g GB)",
-                limit / 1e9);
-  std::snprintf(found, sizeof found, "%s (about %.3g particles, %.3g GB)", format_number(spec.dr0).c_str(), count,
-                bytes / 1e9);
-  return Problem{file, "/dr0", expected, found};
+  return Problem{file, "/dr0",
+                 fmt::format("a spacing whose particles fit in half this machine's memory ({:.3g} GB)", limit / 1e9),
+                 fmt::format("{} (about {:.3g} particles, {:.3g} GB)", spec.dr0, count, bytes / 1e9)};
 }
 
 }  // namespace

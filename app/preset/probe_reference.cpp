@@ -2,6 +2,8 @@
 
 #include <exception>
 
+#include <fmt/format.h>
+
 #include "app/io/csv_reader.h"
 
 namespace overtop::app {
@@ -22,7 +24,7 @@ std::optional<ProbeReference> read_probe_reference(JsonObject obj, const std::st
   bool ok = true;
   for (const auto& [key, scale] : {std::pair{"time_scale", r.time_scale}, std::pair{"value_scale", r.value_scale}})
     if (!(scale > 0.0)) {
-      obj.add_problem(key, "a positive number (probe units per reference unit)", format_number(scale));
+      obj.add_problem(key, "a positive number (probe units per reference unit)", fmt::format("{}", scale));
       ok = false;
     }
   if (file.empty()) return std::nullopt;

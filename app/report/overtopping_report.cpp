@@ -1,8 +1,9 @@
 #include "app/report/overtopping_report.h"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include "coastal/overtopping_rate.h"
 #include "coastal/weggel.h"
@@ -10,21 +11,15 @@
 namespace overtop::app {
 namespace {
 
-std::string num(double v, const char* format = "%.4g") {
-  char text[48];
-  std::snprintf(text, sizeof text, format, v);
-  return text;
-}
-
 // A JSON number, or null for what is not finite (an empty window gives 0/0 ratios).
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 }  // namespace
 
 std::string steady_window_rule(const coastal::SteadyWindow& w, double ramp_time, double travel_distance) {
-  return "from the end of the paddle's ramp (" + num(ramp_time, "%.3g") + " s) + the wave front's travel from " +
-         "the paddle to the toe (" + num(std::max(0.0, travel_distance), "%.3g") + " m at the linear group " +
-         "velocity " + num(w.group_velocity, "%.3g") + " m/s for the paddle depth: " + num(w.travel_time, "%.3g") +
+  return "from the end of the paddle's ramp (" + fmt::format("{:.3g}", ramp_time) + " s) + the wave front's travel from " +
+         "the paddle to the toe (" + fmt::format("{:.3g}", std::max(0.0, travel_distance)) + " m at the linear group " +
+         "velocity " + fmt::format("{:.3g}", w.group_velocity) + " m/s for the paddle depth: " + fmt::format("{:.3g}", w.travel_time) +
          " s) + two periods, to the last whole period before the end of the run";
 }
 
@@ -140,33 +135,33 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
   for (const OvertoppingReport& r : reports) {
     s << "## Gate `" << r.gate << "`\n\n"
       << "| quantity | value |\n|---|---|\n"
-      << "| steady window | " << num(r.window_start) << " – " << num(r.window_end) << " s (" << r.waves
+      << "| steady window | " << fmt::format("{:.4g}", r.window_start) << " – " << fmt::format("{:.4g}", r.window_end) << " s (" << r.waves
       << " whole waves) |\n"
-      << "| volume per wave | " << num(r.volume_per_wave) << " m³/m |\n"
-      << "| mean q | " << num(r.mean_q) << " m³/s per m = " << num(1000.0 * r.mean_q) << " l/s per m |\n"
-      << "| wave height H | " << num(r.wave_height) << " m (" << r.wave_height_source << ") |\n"
-      << "| period T | " << num(r.wave_period) << " s |\n"
-      << "| crest freeboard Rc | " << num(r.crest_freeboard) << " m |\n"
-      << "| toe depth h | " << num(r.toe_depth) << " m |\n"
-      << "| structure | " << (r.slope > 0.0 ? "smooth slope 1:" + num(r.slope, "%.3g") : std::string("vertical wall"))
+      << "| volume per wave | " << fmt::format("{:.4g}", r.volume_per_wave) << " m³/m |\n"
+      << "| mean q | " << fmt::format("{:.4g}", r.mean_q) << " m³/s per m = " << fmt::format("{:.4g}", 1000.0 * r.mean_q) << " l/s per m |\n"
+      << "| wave height H | " << fmt::format("{:.4g}", r.wave_height) << " m (" << r.wave_height_source << ") |\n"
+      << "| period T | " << fmt::format("{:.4g}", r.wave_period) << " s |\n"
+      << "| crest freeboard Rc | " << fmt::format("{:.4g}", r.crest_freeboard) << " m |\n"
+      << "| toe depth h | " << fmt::format("{:.4g}", r.toe_depth) << " m |\n"
+      << "| structure | " << (r.slope > 0.0 ? "smooth slope 1:" + fmt::format("{:.3g}", r.slope) : std::string("vertical wall"))
       << " |\n"
-      << "| Rc/H | " << num(r.relative_freeboard()) << " |\n"
-      << "| q/sqrt(g H³) | " << num(r.dimensionless_q()) << " |\n\n"
+      << "| Rc/H | " << fmt::format("{:.4g}", r.relative_freeboard()) << " |\n"
+      << "| q/sqrt(g H³) | " << fmt::format("{:.4g}", r.dimensionless_q()) << " |\n\n"
       << "| empirical formula | q [m³/s per m] | band | notes |\n|---|---|---|---|\n"
-      << "| EurOtop (2018) eq " << r.eurotop.equation << " | " << num(r.eurotop.q) << " | " << num(r.eurotop.q_lower)
-      << " – " << num(r.eurotop.q_upper) << " (±1σ of the coefficients) | " << r.eurotop.note << " |\n"
-      << "| EurOtop, energy-equivalent Hm0 = √2·H | " << num(r.eurotop_energy_equivalent.q) << " | "
-      << num(r.eurotop_energy_equivalent.q_lower) << " – " << num(r.eurotop_energy_equivalent.q_upper)
+      << "| EurOtop (2018) eq " << r.eurotop.equation << " | " << fmt::format("{:.4g}", r.eurotop.q) << " | " << fmt::format("{:.4g}", r.eurotop.q_lower)
+      << " – " << fmt::format("{:.4g}", r.eurotop.q_upper) << " (±1σ of the coefficients) | " << r.eurotop.note << " |\n"
+      << "| EurOtop, energy-equivalent Hm0 = √2·H | " << fmt::format("{:.4g}", r.eurotop_energy_equivalent.q) << " | "
+      << fmt::format("{:.4g}", r.eurotop_energy_equivalent.q_lower) << " – " << fmt::format("{:.4g}", r.eurotop_energy_equivalent.q_upper)
       << " | sensitivity to the Hm0 convention |\n"
-      << "| SPM/Weggel (1976), ACES | " << (r.weggel_q ? num(*r.weggel_q) : std::string("–")) << " | – | Q*0 = "
-      << (r.weggel_q0_star > 0.0 ? num(r.weggel_q0_star) : std::string("not given")) << ", α = " << num(r.weggel_alpha)
-      << ", H0 = " << num(r.weggel_deepwater_height) << " m, run-up R = " << num(r.weggel_runup) << " m; "
+      << "| SPM/Weggel (1976), ACES | " << (r.weggel_q ? fmt::format("{:.4g}", *r.weggel_q) : std::string("–")) << " | – | Q*0 = "
+      << (r.weggel_q0_star > 0.0 ? fmt::format("{:.4g}", r.weggel_q0_star) : std::string("not given")) << ", α = " << fmt::format("{:.4g}", r.weggel_alpha)
+      << ", H0 = " << fmt::format("{:.4g}", r.weggel_deepwater_height) << " m, run-up R = " << fmt::format("{:.4g}", r.weggel_runup) << " m; "
       << r.weggel_source << " |\n\n";
     if (r.waves == 0)
-      s << "**No whole wave in the steady window**: the run ends before " << num(r.window_start + r.wave_period)
+      s << "**No whole wave in the steady window**: the run ends before " << fmt::format("{:.4g}", r.window_start + r.wave_period)
         << " s, so nothing was measured; lengthen `duration`.\n\n";
     else if (r.eurotop.q > 0.0)
-      s << "Measured q over EurOtop's mean: " << num(r.mean_q / r.eurotop.q, "%.3g") << ".\n\n";
+      s << "Measured q over EurOtop's mean: " << fmt::format("{:.3g}", r.mean_q / r.eurotop.q) << ".\n\n";
     s << "Steady window: " << r.window_rule << ".\n\n";
   }
   s << "## Conventions\n\n"
