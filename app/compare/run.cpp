@@ -19,7 +19,6 @@
 #include "app/run/progress.h"
 #include "app/run/render_thread.h"
 #include "app/run/run_folder.h"
-#include "app/run/snapshot_queue.h"
 #include "render/frame.h"
 #include "render/frame_renderer.h"
 #include "render/png_writer.h"
@@ -254,7 +253,7 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
   }
   progress.done();
 
-  for (auto& q : queues) q->finish();
+  for (auto& q : queues) q->close();
   if (renderer) {
     try {
       renderer->join();

@@ -1,5 +1,6 @@
 #include "app/gui/solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -52,8 +53,7 @@ struct GuiSolver::Members {
   bool active() const { return !sims.empty() && !finished && !failed && (playing || step_once); }
 };
 
-GuiSolver::GuiSolver(std::size_t frames) {
-  for (std::size_t i = 0; i < std::max<std::size_t>(frames, 2); ++i) free_.push_back(std::make_unique<GuiFrame>());
+GuiSolver::GuiSolver(std::size_t frames) : frames_(std::max<std::size_t>(frames, 2)) {
   thread_ = std::thread([this] { run(); });
 }
 
@@ -73,24 +73,12 @@ void GuiSolver::post(GuiCommand command) {
     command_pending_ = true;
   }
   changed_.notify_all();
+  frames_.wake();
 }
 
-std::unique_ptr<GuiFrame> GuiSolver::try_take() {
-  std::lock_guard lock(mutex_);
-  if (ready_.empty()) return nullptr;
-  auto f = std::move(ready_.front());
-  ready_.pop_front();
-  return f;
-}
+std::unique_ptr<GuiFrame> GuiSolver::try_take() { return frames_.try_pop(); }
 
-void GuiSolver::give_back(std::unique_ptr<GuiFrame> frame) {
-  if (!frame) return;
-  {
-    std::lock_guard lock(mutex_);
-    free_.push_back(std::move(frame));
-  }
-  changed_.notify_all();
-}
+void GuiSolver::give_back(std::unique_ptr<GuiFrame> frame) { frames_.release(std::move(frame)); }
 
 GuiSolverStatus GuiSolver::status() const {
   std::lock_guard lock(mutex_);
@@ -110,14 +98,8 @@ void GuiSolver::set_phase(GuiRunPhase phase, const std::string& message) {
 }
 
 void GuiSolver::restart(Members& m, GuiRestart& r) {
-  {
-    // Frames of the old case that the render thread has not taken yet are dropped here.
-    std::lock_guard lock(mutex_);
-    while (!ready_.empty()) {
-      free_.push_back(std::move(ready_.front()));
-      ready_.pop_front();
-    }
-  }
+  // Frames of the old case that the render thread has not taken yet are dropped here.
+  frames_.recycle_filled();
   m = Members{};
   {
     std::lock_guard lock(mutex_);
@@ -204,11 +186,7 @@ void GuiSolver::publish(Members& m, std::unique_ptr<GuiFrame>& frame) {
     s.fluid_particles = d.fluid_particles;
     s.noise = solver::measure_noise(sim.state(), sim.context(), m.noise[k]);
   }
-  {
-    std::lock_guard lock(mutex_);
-    ready_.push_back(std::move(frame));
-  }
-  changed_.notify_all();
+  frames_.push(std::move(frame));
 }
 
 void GuiSolver::run() {
@@ -243,14 +221,8 @@ void GuiSolver::run() {
 
     // A frame to fill first, then the steps: sampling the probes twice for one instant would
     // count an accumulating probe twice. Waiting for a frame gives way to a new command.
-    std::unique_ptr<GuiFrame> frame;
-    {
-      std::unique_lock lock(mutex_);
-      changed_.wait(lock, [&] { return !commands_.empty() || !free_.empty(); });
-      if (!commands_.empty()) continue;
-      frame = std::move(free_.back());
-      free_.pop_back();
-    }
+    std::unique_ptr<GuiFrame> frame = frames_.acquire(&command_pending_);
+    if (!frame) continue;
     // A throw from the solver (or out of memory in a snapshot) fails this case only: the
     // window stays, says why, and another preset can be opened.
     try {

@@ -4,12 +4,13 @@
 // snapshot per member plus the numbers the live plots show) taken from a small pool, and
 // queues it for the render thread.
 //
-// Threading (STYLE §5): commands go in under the one mutex and raise `command_pending_`, which
-// is also the stop token of Simulation::advance_to, so a command is applied at the next step
-// boundary rather than the next output instant. The render thread only calls post(),
-// try_take(), give_back() and status(); it never sees a Simulation. Nothing is dropped: when
-// every frame of the pool is queued or on screen, the solver waits (so a recording gets every
-// output instant the window showed).
+// Threading (STYLE §5): commands go in under the mutex and raise `command_pending_`, which is
+// also the stop token of Simulation::advance_to and the give-way flag of the frame queue, so a
+// command is applied at the next step boundary rather than the next output instant, even while
+// the solver waits for a frame. The render thread only calls post(), try_take(), give_back() and
+// status(); it never sees a Simulation. Nothing is dropped: when every frame of the pool is
+// queued or on screen, the solver waits (so a recording gets every output instant the window
+// showed).
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "app/gui/commands.h"
+#include "app/run/buffer_queue.h"
 #include "solver/probes/noise_diagnostics.h"
 #include "solver/snapshot.h"
 
@@ -85,8 +87,7 @@ class GuiSolver {
   std::condition_variable changed_;
   std::deque<GuiCommand> commands_;
   std::atomic<bool> command_pending_{false};
-  std::vector<std::unique_ptr<GuiFrame>> free_;
-  std::deque<std::unique_ptr<GuiFrame>> ready_;
+  BufferQueue<GuiFrame> frames_;
   GuiSolverStatus status_;
   std::uint64_t posted_restarts_ = 0;
   std::thread thread_;

@@ -32,7 +32,7 @@ RenderThread::RenderThread(FrameJob job, std::vector<SnapshotQueue*> queues)
 
 RenderThread::~RenderThread() {
   if (thread_.joinable()) {
-    close_queues();
+    abandon_queues();
     thread_.join();
   }
 }
@@ -44,8 +44,8 @@ void RenderThread::join() {
 
 std::string RenderThread::warning() const { return warning_; }
 
-void RenderThread::close_queues() {
-  for (SnapshotQueue* q : queues_) q->close();
+void RenderThread::abandon_queues() {
+  for (SnapshotQueue* q : queues_) q->abandon();
 }
 
 void RenderThread::run() {
@@ -113,7 +113,7 @@ void RenderThread::run() {
     if (vtk) vtk->finish();
   } catch (...) {
     error_ = std::current_exception();
-    close_queues();  // the solver stops at its next output instant
+    abandon_queues();  // the solver stops at its next output instant
     encoder.reset();  // its destructor finalises what was encoded, so the file still plays
   }
 }

@@ -1,7 +1,7 @@
 #pragma once
 // The render thread: owns the OSMesa and ImGui contexts (through FrameRenderer) and the video
 // encoder for its whole life; pops snapshots, draws, writes PNG/MP4/VTK, gives buffers back.
-// An error on this thread closes the queue (so the solver stops) and is rethrown by join().
+// An error on this thread abandons the queue (so the solver stops) and is rethrown by join().
 // `compare` hands it one queue per member: each frame pops one snapshot from every queue and
 // draws them side by side, so one GL context and one encoder serve all members.
 #include <condition_variable>
@@ -13,10 +13,14 @@
 #include <vector>
 
 #include "app/preset/output_spec.h"
-#include "app/run/snapshot_queue.h"
+#include "app/run/buffer_queue.h"
 #include "render/render_spec.h"
+#include "solver/snapshot.h"
 
 namespace overtop::app {
+
+/// The solver thread's snapshots on their way to this thread.
+using SnapshotQueue = BufferQueue<solver::Snapshot>;
 
 struct FrameJob {
   std::filesystem::path run_dir;
@@ -44,7 +48,7 @@ class RenderThread {
 
  private:
   void run();
-  void close_queues();
+  void abandon_queues();
 
   FrameJob job_;
   std::vector<SnapshotQueue*> queues_;

@@ -10,7 +10,6 @@
 #include "app/run/progress.h"
 #include "app/run/render_thread.h"
 #include "app/run/run_folder.h"
-#include "app/run/snapshot_queue.h"
 #include "render/colormap.h"
 #include "render/default_range.h"
 #include "solver/simulation.h"
@@ -184,7 +183,7 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   }
   progress.done();
 
-  queue.finish();
+  queue.close();
   if (renderer) {
     try {
       renderer->join();
