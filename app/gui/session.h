@@ -27,7 +27,7 @@ struct GuiOutcome {
   double seconds = 0.0;  // wall time the window was open
 };
 
-/// Runs the window until it is closed, `quit`, or Ctrl-C. Throws NoDisplayError (gui_window.h)
+/// Runs the window until it is closed, `quit`, or Ctrl-C. Throws NoDisplayError (window.h)
 /// when there is no display; bad presets and scripts are refused before the window opens with
 /// exit_code 2 and the problems in `message`.
 GuiOutcome run_gui(const GuiOptions& options);

@@ -1,0 +1,206 @@
+#include "app/gui/gui_state.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "app/run/run_case.h"
+#include "solver/spec.h"
+
+namespace overtop::app {
+
+namespace {
+
+std::string format_g(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  return buf;
+}
+
+// A JSON number for --set that reads back as the same double.
+std::string json_number(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+// edit_sets()'s line for surface viscosity, which the split view replaces per member.
+constexpr std::size_t kSurfaceViscositySet = 2;
+
+}  // namespace
+
+GuiState::GuiState(std::vector<std::string> sets, bool real_time) : sets_(std::move(sets)), real_time_(real_time) {}
+
+std::vector<std::string> GuiState::edit_sets() const {
+  std::vector<std::string> s;
+  s.push_back(std::string("solver.scheme=") + (edits_.scheme == solver::SchemeKind::Isph ? "isph" : "wcsph"));
+  s.push_back("dr0=" + json_number(edits_.dr0));
+  s.push_back(std::string("surface_viscosity.enabled=") + (edits_.surface_viscosity ? "true" : "false"));
+  if (edits_.nu_s_edited) s.push_back("surface_viscosity.nu=" + json_number(edits_.nu_s));
+  return s;
+}
+
+std::optional<Preset> GuiState::load(const std::vector<std::string>& extra) {
+  std::vector<std::string> all = sets_;
+  all.insert(all.end(), extra.begin(), extra.end());
+  LoadResult r = load_preset(preset_file_, all);
+  if (!r.ok()) {
+    error_ = format_problems(r.problems);
+    return std::nullopt;
+  }
+  // As `run` prints them, but once per change: a restart reloads the same preset.
+  std::string warnings = format_warnings(r.warnings);
+  if (warnings != warnings_) std::fprintf(stderr, "%s", warnings.c_str());
+  warnings_ = std::move(warnings);
+  return std::move(r.preset);
+}
+
+bool GuiState::open(const std::string& path) {
+  const std::string previous = preset_file_;
+  preset_file_ = path;
+  std::optional<Preset> p = load({});
+  if (!p) {
+    preset_file_ = previous;
+    return false;
+  }
+  error_.clear();
+  const solver::CaseSpec& spec = p->spec;
+  edits_.scheme = spec.solver.scheme;
+  edits_.dr0 = spec.dr0;
+  edits_.surface_viscosity = spec.surface_viscosity.enabled;
+  // ν_S as it would be with surface viscosity on, so that switching it on shows the value used.
+  solver::CaseSpec on = spec;
+  on.surface_viscosity.enabled = true;
+  edits_.nu_s = solver::resolved_surface_viscosity(on);
+  edits_.nu_s_edited = false;
+  view_ = resolve_render_spec(*p);
+  range_auto_ = !p->output.range_given;
+  case_name_ = spec.name;
+  ++opened_;
+  return restart();
+}
+
+void GuiState::add_set(const std::string& key_value) { sets_.push_back(key_value); }
+
+bool GuiState::restart() {
+  if (preset_file_.empty()) {
+    error_ = "no preset open: type its path in Case and press Open";
+    return false;
+  }
+  std::vector<std::string> extra = edit_sets();
+  std::vector<Preset> members;
+  std::vector<render::OverlayInfo> infos;
+  if (edits_.split) {
+    for (bool on : {false, true}) {
+      extra[kSurfaceViscositySet] = std::string("surface_viscosity.enabled=") + (on ? "true" : "false");
+      std::optional<Preset> p = load(extra);
+      if (!p) return false;
+      const double nu = solver::resolved_surface_viscosity(p->spec);
+      infos.push_back(overlay_info(*p, on ? "surface viscosity on, ν_S = " + format_g(nu, 3) + " m²/s"
+                                           : "surface viscosity off"));
+      members.push_back(std::move(*p));
+    }
+  } else {
+    std::optional<Preset> p = load(extra);
+    if (!p) return false;
+    infos.push_back(overlay_info(*p, ""));
+    members.push_back(std::move(*p));
+  }
+  error_.clear();
+  preset_ = members.back();
+  if (range_auto_) auto_range();
+  solver_.post(GuiRestart{std::move(members), true});
+  const std::uint64_t generation = solver_.generation();
+  infos_[generation] = std::move(infos);
+  while (infos_.size() > 1 && infos_.begin()->first + 1 < generation && (!shown_ || infos_.begin()->first != shown_->generation))
+    infos_.erase(infos_.begin());
+  return true;
+}
+
+bool GuiState::set_surface_viscosity(bool on) {
+  edits_.surface_viscosity = on;
+  return restart();
+}
+
+bool GuiState::set_split(bool on) {
+  edits_.split = on;
+  return restart();
+}
+
+void GuiState::edit_scheme(solver::SchemeKind scheme) { edits_.scheme = scheme; }
+
+void GuiState::edit_dr0(double dr0) { edits_.dr0 = dr0; }
+
+void GuiState::edit_nu_s(double nu_s) {
+  edits_.nu_s = std::max(0.0, nu_s);
+  edits_.nu_s_edited = true;
+}
+
+void GuiState::play() { solver_.post(GuiPlay{}); }
+
+void GuiState::pause() { solver_.post(GuiPause{}); }
+
+void GuiState::step() { solver_.post(GuiStep{}); }
+
+void GuiState::toggle_play() {
+  if (solver_.status().phase == GuiRunPhase::Playing) pause();
+  else play();
+}
+
+void GuiState::set_field(solver::Field field) {
+  view_.field = field;
+  auto_range();
+}
+
+void GuiState::set_range(float min, float max) {
+  view_.range.min = min;
+  view_.range.max = max;
+  range_auto_ = false;
+}
+
+void GuiState::auto_range() {
+  if (!preset_) return;
+  Preset p = *preset_;
+  p.output.range_given = false;
+  p.output.render.field = view_.field;
+  p.output.render.range.log = false;
+  view_.range = resolve_render_spec(p).range;
+  range_auto_ = true;
+}
+
+void GuiState::fail(int exit_code, const std::string& message) {
+  if (exit_code_ == 0) {
+    exit_code_ = exit_code;
+    exit_message_ = message;
+  }
+  quit_ = true;
+}
+
+// At once when not real-time; else no sooner than 1/fps after the last (the preset's playback
+// speed, as its video plays), except that a restart's first frame is taken at once.
+void GuiState::take_frames(Clock::time_point now) {
+  new_frame_ = false;
+  if (real_time_ && preset_ && shows_latest_restart()) {
+    const double period = 1.0 / std::max(1.0, preset_->output.fps);
+    if (std::chrono::duration<double>(now - last_take_).count() < period) return;
+  }
+  std::unique_ptr<GuiFrame> f = solver_.try_take();
+  if (!f) return;
+  if (shown_) solver_.give_back(std::move(shown_));
+  shown_ = std::move(f);
+  last_take_ = now;
+  new_frame_ = true;
+  plots_.add(*shown_);
+}
+
+const std::vector<render::OverlayInfo>* GuiState::shown_infos() const {
+  if (!shown_) return nullptr;
+  const auto it = infos_.find(shown_->generation);
+  if (it == infos_.end() || it->second.size() != shown_->snapshots.size()) return nullptr;
+  return &it->second;
+}
+
+double GuiState::shown_time() const { return shown_ && !shown_->snapshots.empty() ? shown_->snapshots[0]->time : 0.0; }
+
+bool GuiState::shows_latest_restart() const { return shown_ && shown_->generation == solver_.generation(); }
+
+}  // namespace overtop::app
