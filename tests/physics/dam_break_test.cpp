@@ -4,26 +4,27 @@
 // error may be up to 20 %; after the best shift ΔT ∈ [0, 0.4] (simulation ahead) the mean must be
 // ≤ 5 % and the max ≤ 10 %; the default run and one at 1.5·dr0 must differ by ≤ 5 % (mean
 // relative difference of the front over the same instants).
-#include "tests/support/dam_break_front.h"
+#include "tests/support/solver_run.h"
+#include "tests/support/surge_front.h"
 
 using namespace overtop::test;
 
 namespace {
 
-Front run_front(const std::string& folder, double dr0) {
-  // To T = 3.05, sampled every 2.5 ms; video off. Surface viscosity on, as the preset ships.
-  return read_front(run_preset("dam_break.json",
-                               {"dr0=" + std::to_string(dr0), "duration=" + std::to_string(3.05 / kFrontTimeScale),
-                                "output.fps=40", "output.playback=0.1"},
-                               folder));
+Front run_front(double dr0) {
+  // To T = 3.05, sampled every 2.5 ms. Surface viscosity on, as the preset ships.
+  const SolverRun run = run_solver("dam_break.json", {"dr0=" + std::to_string(dr0),
+                                                      "duration=" + std::to_string(3.05 / kFrontTimeScale),
+                                                      "output.fps=40", "output.playback=0.1"});
+  return run.completed ? front_from(run.probe("front")) : Front{};
 }
 
 }  // namespace
 
 TEST(DamBreak, FrontAgainstMartinMoyceAndConvergence) {
   const double dr0 = kColumnWidth / 40.0;  // the preset's default resolution
-  const Front fine = run_front("dam_break_default", dr0);
-  const Front coarse = run_front("dam_break_coarse", 1.5 * dr0);
+  const Front fine = run_front(dr0);
+  const Front coarse = run_front(1.5 * dr0);
   ASSERT_FALSE(fine.T.empty());
   ASSERT_FALSE(coarse.T.empty());
   expect_front_matches_martin_moyce(fine, "dam break");

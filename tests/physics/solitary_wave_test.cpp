@@ -6,14 +6,16 @@
 // reflection is not back at it while the crest passes.
 #include <cmath>
 
-#include "tests/support/wave_records.h"
+#include "tests/support/solver_run.h"
+#include "tests/support/wave_measures.h"
 
 using namespace overtop::test;
 
 TEST(SolitaryWave, AmplitudeKeptAndCelerity) {
-  const auto dir = run_preset("solitary_flat.json", {"dr0=0.01", "output.fps=100"}, "solitary_wave");
-  const Crest a5 = crest(read_csv(dir / "probes" / "g5d.csv"));
-  const Crest a15 = crest(read_csv(dir / "probes" / "g15d.csv"));
+  const SolverRun run = run_solver("solitary_flat.json", {"dr0=0.01", "output.fps=100"});
+  ASSERT_TRUE(run.completed);
+  const Crest a5 = crest(run.probe("g5d"));
+  const Crest a15 = crest(run.probe("g15d"));
   std::printf("solitary (d/dr0 = 10): crest %.5f m at %.4f s (5 d), %.5f m at %.4f s (15 d); target 0.02 m\n",
               a5.eta, a5.t, a15.eta, a15.t);
   expect_solitary_kept(a5, a15, "solitary (d/dr0 = 10)");

@@ -3,7 +3,8 @@
 // after three periods the amplitude with it on is within 10 % of the initial amplitude of the
 // amplitude with it off. Tolerances from the surface-viscosity issue, fixed before any result.
 // The validation label checks the period at 50 rows.
-#include "tests/support/standing_wave.h"
+#include "tests/support/sloshing.h"
+#include "tests/support/solver_run.h"
 
 using namespace overtop::test;
 
@@ -15,8 +16,13 @@ TEST(StandingWave, SurfaceViscosityKeepsTheWaveAmplitude) {
     s.push_back(std::string("surface_viscosity.enabled=") + sv);
     return s;
   };
-  const SloshingRecord off = run_sloshing(with("false"), "standing_wave_off");
-  const SloshingRecord on = run_sloshing(with("true"), "standing_wave_on");
+  auto run_sloshing = [](const std::vector<std::string>& sets) {
+    const SolverRun run = run_solver("standing_wave.json", sets);
+    EXPECT_TRUE(run.completed);
+    return run.completed ? sloshing_record(run.probe("left_gauge"), run.probe("right_gauge")) : SloshingRecord{};
+  };
+  const SloshingRecord off = run_sloshing(with("false"));
+  const SloshingRecord on = run_sloshing(with("true"));
   const double a0 = amplitude_near(off, 0.0, 0.05);
   const double a_off = amplitude_near(off, 3.0 * T, 0.25 * T);
   const double a_on = amplitude_near(on, 3.0 * T, 0.25 * T);

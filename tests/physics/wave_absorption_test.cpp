@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "coastal/reflection_analysis.h"
-#include "tests/support/run_support.h"
+#include "tests/support/solver_run.h"
 
 using namespace overtop::test;
 
@@ -16,10 +16,10 @@ namespace {
 
 constexpr double kT = 0.8, kDepth = 0.1, kG = 9.81;
 
-std::vector<overtop::coastal::GaugeRecord> gauges(const std::filesystem::path& dir) {
+std::vector<overtop::coastal::GaugeRecord> gauges(const SolverRun& run) {
   std::vector<overtop::coastal::GaugeRecord> out;
   for (const auto& [name, x] : {std::pair<std::string, double>{"m1", 0.15}, {"m2", 0.221}, {"m3", 0.33}}) {
-    const Table t = read_csv(dir / "probes" / (name + ".csv"));
+    const Table& t = run.probe(name);
     out.push_back({x, t["t [s]"], t["eta [m]"]});
   }
   return out;
@@ -36,12 +36,15 @@ double incident(const std::vector<overtop::coastal::GaugeRecord>& g, double t0, 
 // before a wave re-reflected by the paddle is back at them; [5.4, 7.0] s is after the fifth
 // reflection (at the end wall, about 5 s: the flume is crossed in about 1 s at cg = 0.72 m/s)
 // has reached them.
-double growth(const std::filesystem::path& dir) {
-  const auto g = gauges(dir);
+double growth(const std::vector<std::string>& sets, const char* label) {
+  const SolverRun run = run_solver("wave_absorption.json", sets);
+  EXPECT_TRUE(run.completed);
+  if (!run.completed) return NAN;
+  const auto g = gauges(run);
   const double early = incident(g, 1.3, 1);
   const double late = incident(g, 5.4, 2);
   std::printf("absorption (%s): incident height early %.5f m, after five reflections %.5f m\n",
-              dir.filename().c_str(), early, late);
+              label, early, late);
   return late / early - 1.0;
 }
 
@@ -51,8 +54,8 @@ TEST(WavesAbsorption, IncidentHeightDoesNotBuildUpWithAbsorption) {
   const std::vector<std::string> ci{"duration=7.0", "reflection_analysis.from_t=5.4"};
   std::vector<std::string> off_sets = ci;
   off_sets.push_back("waves.absorption=false");
-  const double on = growth(run_preset("wave_absorption.json", ci, "waves_absorption_on"));
-  const double off = growth(run_preset("wave_absorption.json", off_sets, "waves_absorption_off"));
+  const double on = growth(ci, "waves_absorption_on");
+  const double off = growth(off_sets, "waves_absorption_off");
   std::printf("absorption: growth on %+.1f %%, off %+.1f %%\n", 100.0 * on, 100.0 * off);
   EXPECT_LE(on, 0.20);
   EXPECT_GT(off, on + 0.2);

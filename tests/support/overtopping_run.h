@@ -1,21 +1,21 @@
 #pragma once
-// Test helper for the overtopping cases: loads a shipped preset with --set overrides and drives
-// solver::Simulation directly (no render, no files), sampling the preset's overtopping gate at
-// every output instant, so that the test can also look at the final particles: the fluid volume
-// landward of the gate, which is what has overtopped into the basin.
+// Test helper for the overtopping cases: runs a shipped preset with --set overrides on the solver
+// directly (tests/support/solver_run.h: no render, no files) and reads the preset's overtopping
+// gate at every output instant and the final particles: the fluid volume landward of the gate,
+// which is what has overtopped into the basin.
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "app/preset/preset_loader.h"
 #include "coastal/overtopping_rate.h"
 #include "solver/probes/overtopping_gate.h"
 #include "solver/simulation.h"
 #include "solver/structure.h"
+#include "tests/support/solver_run.h"
 
 namespace overtop::test {
 
@@ -33,15 +33,10 @@ struct OvertoppingRecord {
 
 inline OvertoppingRecord run_overtopping(const std::string& preset, const std::vector<std::string>& sets) {
   OvertoppingRecord r;
-  const auto loaded = app::load_preset(std::filesystem::path(OVERTOP_SOURCE_DIR) / "cases" / preset, sets);
-  if (!loaded.ok()) {
-    ADD_FAILURE() << app::format_problems(loaded.problems);
-    return r;
-  }
-  const solver::CaseSpec& spec = loaded.preset->spec;
-  const double interval = loaded.preset->output.interval();
-  const auto start = std::chrono::steady_clock::now();
-  solver::Simulation sim(spec);
+  const SolverRun run = run_solver(preset, sets);
+  if (!run.completed) return r;
+  const solver::Simulation& sim = *run.simulation;
+  const solver::CaseSpec& spec = sim.spec();
   const solver::OvertoppingGate* gate = nullptr;
   for (const auto& probe : sim.probes())
     if (auto g = dynamic_cast<const solver::OvertoppingGate*>(probe.get())) gate = g;
@@ -64,23 +59,16 @@ inline OvertoppingRecord run_overtopping(const std::string& preset, const std::v
     const double toe = spec.structure ? spec.structure->toe_x : 0.0;
     r.steady_from = spec.waves.start_time + ramp + (toe - spec.waves.paddle_x) / cg + 2.0 * r.period;
   }
-  for (int k = 0;; ++k) {
-    const double target = k * interval;
-    if (target > spec.duration + 1e-9) break;
-    const solver::StepReport report = sim.advance_to(target);
-    if (!report.ok()) {
-      ADD_FAILURE() << preset << ": " << report.message;
-      return r;
-    }
-    r.t.push_back(sim.state().time);
-    r.volume.push_back(gate->volume());
-  }
+  // The gate's cumulative volume at every output instant (its sample's first column is volume()).
+  const Table& series = run.probe(gate->name());
+  r.t = series["t [s]"];
+  r.volume = series["volume [m3/m]"];
   const solver::Particles& p = sim.state().particles;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (solver::is_fluid(p.kind[i]) && p.position[i][0] > gate->x()) r.landward += p.mass[i] / p.density[i];
   r.final_gate = gate->volume();
   r.removed = static_cast<std::size_t>(sim.state().removed);
-  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.wall_s = run.wall_s;
   r.completed = true;
   return r;
 }

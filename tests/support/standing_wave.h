@@ -1,53 +1,18 @@
 #pragma once
-// Standing-wave measurements shared by the physics (CI-sized) and validation tests.
-#include <cmath>
+// The standing-wave measurements (tests/support/sloshing.h) on a run folder's gauge CSVs, for
+// the validation test that runs the app's pipeline.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "tests/support/run_support.h"
+#include "tests/support/sloshing.h"
 
 namespace overtop::test {
 
-constexpr double kTankLength = 0.5, kTankDepth = 0.25, kWaveAmplitude = 0.0125;
-
-inline double linear_sloshing_period() {
-  const double k = M_PI / kTankLength;  // first mode: wavelength 2L
-  return 2.0 * M_PI / std::sqrt(9.81 * k * std::tanh(k * kTankDepth));
-}
-
-// The first mode from two gauges mirrored about mid-tank: (η_left − η_right)/2 keeps the odd
-// modes (1, 3, …) and removes the even ones, among them the second harmonic that nonlinearity
-// puts into a single gauge's record.
-struct SloshingRecord {
-  std::vector<double> t, eta;
-};
-
 inline SloshingRecord run_sloshing(std::vector<std::string> sets, const std::string& folder) {
   const auto dir = run_preset("standing_wave.json", std::move(sets), folder);
-  const Table l = read_csv(dir / "probes" / "left_gauge.csv");
-  const Table r = read_csv(dir / "probes" / "right_gauge.csv");
-  SloshingRecord rec;
-  rec.t = l["t [s]"];
-  for (std::size_t i = 0; i < l.rows(); ++i) rec.eta.push_back(0.5 * (l["eta [m]"][i] - r["eta [m]"][i]));
-  return rec;
-}
-
-// Mean period from every zero crossing (up and down, half a period apart).
-inline double measured_period(const SloshingRecord& r) {
-  std::vector<double> c;
-  for (std::size_t i = 1; i < r.t.size(); ++i)
-    if ((r.eta[i - 1] > 0.0) != (r.eta[i] > 0.0))
-      c.push_back(r.t[i - 1] + (r.t[i] - r.t[i - 1]) * r.eta[i - 1] / (r.eta[i - 1] - r.eta[i]));
-  if (c.size() < 2) return NAN;
-  return 2.0 * (c.back() - c.front()) / static_cast<double>(c.size() - 1);
-}
-
-// Largest |η| within half_width of t: the crest or trough amplitude there.
-inline double amplitude_near(const SloshingRecord& r, double t, double half_width) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < r.t.size(); ++i)
-    if (std::abs(r.t[i] - t) <= half_width) a = std::max(a, std::abs(r.eta[i]));
-  return a;
+  return sloshing_record(read_csv(dir / "probes" / "left_gauge.csv"), read_csv(dir / "probes" / "right_gauge.csv"));
 }
 
 }  // namespace overtop::test
