@@ -3,6 +3,7 @@
 // frame or a panel, its label. The preset loader, summary.json, the overlay, the GUI and its
 // script parser all read these tables, so a value is spelled in one place.
 #include <array>
+#include <optional>
 #include <string_view>
 
 #include "spec.h"
@@ -66,6 +67,13 @@ template <class E, std::size_t N>
 constexpr std::string_view label_of(const std::array<EnumName<E>, N>& table, E value) {
   const EnumName<E>& e = entry_of(table, value);
   return e.label.empty() ? e.name : e.label;
+}
+/// The value whose preset word is `name`, or none.
+template <class E, std::size_t N>
+constexpr std::optional<E> value_of(const std::array<EnumName<E>, N>& table, std::string_view name) {
+  for (const EnumName<E>& e : table)
+    if (e.name == name) return e.value;
+  return std::nullopt;
 }
 
 }  // namespace overtop::solver

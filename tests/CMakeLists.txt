@@ -40,7 +40,7 @@ overtop_test_folder(app unit ${app_libraries})
 if(OVERTOP_BUILD_RENDER)
   overtop_test_folder(render render overtop_render)
 endif()
-overtop_test_folder(e2e e2e overtop_app)
+overtop_test_folder(e2e e2e ${app_libraries})
 # physics drives solver::Simulation directly (tests/support/solver_run.h); of overtop_app it uses the
 # preset loader alone (app/preset, which has no target of its own, and the io/csv_reader it calls).
 overtop_test_folder(physics physics overtop_solver overtop_coastal overtop_app)

@@ -1,27 +1,19 @@
 #include "app/gui/gui_state.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
-#include <cstdio>
 
 #include "app/run/run_case.h"
+#include "solver/enum_names.h"
 #include "solver/spec.h"
 
 namespace overtop::app {
 
 namespace {
 
-std::string format_g(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
-
-// A JSON number for --set that reads back as the same double.
-std::string json_number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
+// A JSON number for --set that reads back as the same double ({fmt}'s shortest round trip).
+std::string json_number(double v) { return fmt::format("{}", v); }
 
 // edit_sets()'s line for surface viscosity, which the split view replaces per member.
 constexpr std::size_t kSurfaceViscositySet = 2;
@@ -32,7 +24,7 @@ GuiState::GuiState(std::vector<std::string> sets, bool real_time) : sets_(std::m
 
 std::vector<std::string> GuiState::edit_sets() const {
   std::vector<std::string> s;
-  s.push_back(std::string("solver.scheme=") + (edits_.scheme == solver::SchemeKind::Isph ? "isph" : "wcsph"));
+  s.push_back(fmt::format("solver.scheme={}", solver::name_of(solver::kSchemeNames, edits_.scheme)));
   s.push_back("dr0=" + json_number(edits_.dr0));
   s.push_back(std::string("surface_viscosity.enabled=") + (edits_.surface_viscosity ? "true" : "false"));
   if (edits_.nu_s_edited) s.push_back("surface_viscosity.nu=" + json_number(edits_.nu_s));
@@ -95,7 +87,7 @@ bool GuiState::restart() {
       std::optional<Preset> p = load(extra);
       if (!p) return false;
       const double nu = solver::resolved_surface_viscosity(p->spec);
-      infos.push_back(overlay_info(*p, on ? "surface viscosity on, ν_S = " + format_g(nu, 3) + " m²/s"
+      infos.push_back(overlay_info(*p, on ? "surface viscosity on, ν_S = " + fmt::format("{:.3g}", nu) + " m²/s"
                                            : "surface viscosity off"));
       members.push_back(std::move(*p));
     }

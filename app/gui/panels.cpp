@@ -2,6 +2,7 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <fmt/format.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -10,6 +11,7 @@
 #include <string>
 
 #include "render/colormap.h"
+#include "solver/enum_names.h"
 
 namespace overtop::app {
 
@@ -17,12 +19,6 @@ namespace {
 
 const ImVec4 kErrorColour(1.0f, 0.45f, 0.4f, 1.0f);
 const ImVec4 kWarningColour(1.0f, 0.8f, 0.35f, 1.0f);
-
-std::string format_g(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
 
 template <std::size_t N>
 void copy_to(std::array<char, N>& buf, const std::string& s) {
@@ -99,7 +95,8 @@ void GuiPanels::case_panel(double fps) {
   if (ImGui::Button("Open") || enter) state_.open(preset_path_.data());
   const GuiSolverStatus st = state_.status();
   if (const Preset* p = state_.preset())
-    ImGui::Text("%s · %s", p->spec.name.c_str(), state_.edits().scheme == solver::SchemeKind::Isph ? "ISPH" : "WCSPH");
+    const std::string title = fmt::format("{} · {}", p->spec.name, solver::label_of(solver::kSchemeNames, state_.edits().scheme));
+    ImGui::TextUnformatted(title.c_str());
   ImGui::Text("%s   t = %.3f / %.2f s", phase_name(st.phase), state_.shown_time(), st.duration);
   const GuiFrame* shown = state_.shown();
   if (shown && !shown->samples.empty()) {
@@ -219,7 +216,7 @@ void GuiPanels::plots_panel() {
       if (i >= plots[k].size()) continue;
       const auto& v = plots[k][i].values;
       const std::string overlay =
-          (plots.size() > 1 ? std::string(k == 0 ? "off: " : "on: ") : std::string()) + (v.empty() ? "" : format_g(v.back(), 3));
+          (plots.size() > 1 ? std::string(k == 0 ? "off: " : "on: ") : std::string()) + (v.empty() ? "" : fmt::format("{:.3g}", v.back()));
       ImGui::PushID(static_cast<int>(i * 8 + k));
       ImGui::PlotLines("##plot", v.data(), static_cast<int>(v.size()), 0, overlay.c_str(), FLT_MAX, FLT_MAX,
                        ImVec2(width, 42.0f));

@@ -5,6 +5,8 @@
 #include <map>
 #include <sstream>
 
+#include "solver/enum_names.h"
+
 namespace overtop::app {
 
 namespace {
@@ -98,7 +100,7 @@ GuiScript parse_gui_script(const std::string& text, const std::string& file) {
         a.text = rest;
         ok = !rest.empty();
         if (ok && verb.kind == GuiActionKind::Set) ok = rest.find('=') != std::string::npos && rest.front() != '=';
-        if (ok && verb.kind == GuiActionKind::Scheme) ok = rest == "wcsph" || rest == "isph";
+        if (ok && verb.kind == GuiActionKind::Scheme) ok = solver::value_of(solver::kSchemeNames, rest).has_value();
         break;
       case Verb::Number:
         ok = parse_number(rest, a.a) && a.a >= 0.0 && (verb.kind != GuiActionKind::Dr0 || a.a > 0.0);

@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "render/colormap.h"
+#include "solver/enum_names.h"
 
 namespace overtop::app {
 
@@ -67,7 +68,7 @@ bool GuiScriptPlayer::step(GuiState& state, GuiRecorder& recorder) {
       restarted(state.restart());
       break;
     case GuiActionKind::Scheme:
-      state.edit_scheme(a.text == "isph" ? solver::SchemeKind::Isph : solver::SchemeKind::Wcsph);
+      state.edit_scheme(solver::value_of(solver::kSchemeNames, a.text).value_or(solver::SchemeKind::Wcsph));
       restarted(state.restart());
       break;
     case GuiActionKind::Dr0:

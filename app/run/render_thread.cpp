@@ -1,6 +1,7 @@
 #include "app/run/render_thread.h"
 
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <optional>
 #include <stdexcept>
 
@@ -100,9 +101,7 @@ void RenderThread::run() {
         else renderer->draw_side_by_side(drawn, job_.render, job_.overlays, frame);
         if (encoder) encoder->push(frame);
         if (out.png) {
-          char name[32];
-          std::snprintf(name, sizeof name, "frame_%06d.png", frames_);
-          render::write_png((job_.run_dir / "frames" / name).string(), frame);
+          render::write_png((job_.run_dir / "frames" / fmt::format("frame_{:06d}.png", frames_)).string(), frame);
         }
       }
       if (vtk) vtk->write(*drawn[0]);

@@ -22,7 +22,7 @@ namespace {
 
 const std::string kSource = OVERTOP_SOURCE_DIR;
 constexpr int kWidth = 800, kHeight = 400;
-constexpr int kPanelWidth = 340;  // app/gui_session.cpp: the panels' column on the left
+constexpr int kPanelWidth = 340;  // app/gui/panels.h: the panels' column on the left
 
 bool have_program(const std::string& name) {
   return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
