@@ -41,8 +41,26 @@ else()
   message(STATUS "overtop gui: off (needs libglfw3-dev, libx11-dev, libimgui-dev and the renderer)")
 endif()
 
+# `mpirun -np N overtop compare …`: members spread over MPI ranks (app/cluster), built when
+# Open MPI is found. Without mpirun the program never calls MPI.
+find_package(MPI COMPONENTS CXX QUIET)
+option(OVERTOP_MPI "Spread compare members over MPI ranks (needs libopenmpi-dev)" ${MPI_CXX_FOUND})
+if(OVERTOP_MPI)
+  find_package(MPI COMPONENTS CXX REQUIRED)
+  file(GLOB OVERTOP_CLUSTER_SOURCES CONFIGURE_DEPENDS cluster/*.cpp)
+  add_library(overtop_cluster STATIC ${OVERTOP_CLUSTER_SOURCES})
+  target_link_libraries(overtop_cluster PUBLIC overtop_app MPI::MPI_CXX
+                                        PRIVATE overtop_warnings overtop_sanitize)
+  target_compile_definitions(overtop_cluster PUBLIC OVERTOP_HAS_MPI=1)
+else()
+  message(STATUS "overtop compare over MPI: off (needs libopenmpi-dev)")
+endif()
+
 add_executable(overtop main.cpp)
 target_link_libraries(overtop PRIVATE overtop_app CLI11::CLI11 overtop_warnings overtop_sanitize)
 if(OVERTOP_GUI)
   target_link_libraries(overtop PRIVATE overtop_gui)
+endif()
+if(OVERTOP_MPI)
+  target_link_libraries(overtop PRIVATE overtop_cluster)
 endif()

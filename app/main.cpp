@@ -6,9 +6,14 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <string>
 
+#ifdef OVERTOP_HAS_MPI
+#include "app/cluster/mpi_session.h"
+#include "app/cluster/spread_compare.h"
+#endif
 #include "app/compare/plan.h"
 #include "app/compare/run.h"
 #ifdef OVERTOP_HAS_GUI
@@ -36,6 +41,12 @@ void ensure_passive_openmp(char** argv) {
   setenv("OMP_WAIT_POLICY", "passive", 1);
   execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
 }
+
+// How `compare` runs under mpirun with more than one rank; empty `run`: in this process alone.
+struct Spread {
+  int rank = 0;
+  std::function<CompareOutcome(const ComparePlan&, const CompareOptions&)> run;
+};
 
 int exit_code(RunStatus status) {
   switch (status) {
@@ -84,23 +95,26 @@ int run_preset(const std::string& file, const std::vector<std::string>& sets, co
   return exit_code(outcome.status);
 }
 
-int compare_preset(const CompareRequest& request, const CompareOptions& options) {
+// Under mpirun every rank plans the same compare; rank 0 alone speaks (`speaks`).
+int compare_preset(const CompareRequest& request, const CompareOptions& options, const Spread& spread) {
+  const bool speaks = spread.rank == 0;
   ComparePlanResult planned = plan_compare(request);
   if (!planned.ok()) {
-    std::cerr << format_problems(planned.problems);
+    if (speaks) std::cerr << format_problems(planned.problems);
     return kExitBadInput;
   }
-  std::cerr << format_warnings(planned.warnings);
+  if (speaks) std::cerr << format_warnings(planned.warnings);
   CompareOutcome outcome;
   try {
-    outcome = run_compare(*planned.plan, options);
+    outcome = spread.run ? spread.run(*planned.plan, options) : run_compare(*planned.plan, options);
   } catch (const RunFolderError& e) {
-    std::cerr << "overtop: " << e.what() << "\n";
+    if (speaks) std::cerr << "overtop: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "overtop: compare failed: " << e.what() << "\n";
     return kExitFailed;
   }
+  if (!speaks) return exit_code(outcome.status);
   if (!options.quiet || outcome.status != RunStatus::Completed)
     std::cerr << "overtop: compare " << status_name(outcome.status) << (outcome.message.empty() ? "" : ": ")
               << outcome.message << "; results in " << outcome.folder.string() << "\n";
@@ -143,6 +157,14 @@ std::string command_line(int argc, char** argv) {
 int main(int argc, char** argv) {
   ensure_passive_openmp(argv);
   install_interrupt_handler();  // before any thread starts, so every thread inherits it
+  Spread spread;
+#ifdef OVERTOP_HAS_MPI
+  MpiSession mpi(&argc, &argv);
+  if (mpi.spread()) {
+    spread.rank = mpi.rank();
+    spread.run = [&mpi](const ComparePlan& plan, const CompareOptions& o) { return run_compare_spread(plan, o, mpi); };
+  }
+#endif
 
   CLI::App app{"Overtop: SPH simulation of coastal free-surface flows, rendered headless"};
   app.require_subcommand(1);
@@ -199,6 +221,12 @@ int main(int argc, char** argv) {
 #endif
 
   CLI11_PARSE(app, argc, argv);
+  if (spread.run && !*compare) {  // one run on N ranks would be N runs of the same thing
+    if (spread.rank == 0)
+      std::cerr << "overtop: under mpirun only `compare` spreads over the ranks (its members); start `"
+                << app.get_subcommands().front()->get_name() << "` without mpirun\n";
+    return kExitBadInput;
+  }
   if (threads > 0) omp_set_num_threads(threads);
   if (!out_dir.empty()) options.out = out_dir;
 
@@ -210,7 +238,7 @@ int main(int argc, char** argv) {
     if (!out_dir.empty()) compare_options.out = out_dir;
     compare_options.threads = threads;
     compare_options.command = command_line(argc, argv);
-    return compare_preset(request, compare_options);
+    return compare_preset(request, compare_options, spread);
   }
 
 #ifdef OVERTOP_HAS_GUI

@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libosmesa6-dev mesa-common-dev libimgui-dev libstb-dev libglfw3-dev libx11-dev libxrandr-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
+  libopenmpi-dev openmpi-bin
   ffmpeg python3-vtk9 python3-numpy xvfb
 )
 missing=()

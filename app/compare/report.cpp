@@ -64,6 +64,8 @@ nlohmann::json compare_report_json(const CompareReportSpec& spec, const std::vec
   report["wall_time_s"] = spec.wall_time_s;
   report["frames"] = spec.frames;
   report["video"] = spec.video ? nlohmann::json("compare.mp4") : nlohmann::json(nullptr);
+  if (!spec.video_note.empty()) report["video_note"] = spec.video_note;
+  report["ranks"] = spec.ranks;
   report["charts"] = spec.charts;
 
   nlohmann::json list = nlohmann::json::array();
@@ -104,12 +106,16 @@ std::string compare_report_markdown(const nlohmann::json& report) {
   const auto& members = report["members"];
   md << "# Compare: " << name << "\n\n";
   md << inline_code(report.value("command", "")) << "\n\n";
-  md << members.size() << " runs of the same preset, from the same initial particles, advanced together "
-     << "output instant by output instant. Status: " << report.value("status", "") ;
+  const int ranks = report.value("ranks", 1);
+  md << members.size() << " runs of the same preset, from the same initial particles, "
+     << (ranks > 1 ? fmt::format("spread over {} MPI ranks (each member whole on one rank)", ranks)
+                   : std::string("advanced together output instant by output instant"))
+     << ". Status: " << report.value("status", "");
   if (report.contains("message")) md << " (" << report["message"].get<std::string>() << ")";
   md << ". Wall time of the whole compare: " << number_text(report["wall_time_s"]) << " s";
   if (report.value("frames", 0) > 0) md << "; " << report["frames"].get<int>() << " frames in `compare.mp4`";
   md << ".\n\n";
+  if (report.contains("video_note")) md << report["video_note"].get<std::string>() << ".\n\n";
 
   md << "## Members\n\n";
   for (std::size_t k = 0; k < members.size(); ++k) {

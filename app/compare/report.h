@@ -29,6 +29,8 @@ struct CompareReportSpec {
   double wall_time_s = 0.0;             // the whole compare
   int frames = 0;                       // frames of compare.mp4
   bool video = true;
+  std::string video_note;               // why there is no compare.mp4, when one was asked for
+  int ranks = 1;                        // MPI ranks the members were spread over
   std::vector<std::string> charts;      // files, relative to the compare folder
 };
 

@@ -7,21 +7,17 @@
 #include <chrono>
 #include <condition_variable>
 #include <exception>
-#include <fstream>
 #include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
 
-#include "app/compare/charts.h"
-#include "app/compare/report.h"
+#include "app/compare/outputs.h"
+#include "app/compare/video_grid.h"
 #include "app/run/interrupt.h"
 #include "app/run/progress.h"
 #include "app/run/render_thread.h"
 #include "app/run/run_folder.h"
-#include "render/frame.h"
-#include "render/frame_renderer.h"
-#include "render/png_writer.h"
 #include "solver/spec.h"
 
 namespace overtop::app {
@@ -119,44 +115,6 @@ class MemberWorkers {
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
-nlohmann::json read_json_file(const fs::path& path) {
-  std::ifstream f(path);
-  if (!f) return nlohmann::json::object();
-  try {
-    return nlohmann::json::parse(f);
-  } catch (const std::exception&) {
-    return nlohmann::json::object();
-  }
-}
-
-const char* kind_name(CompareKind k) {
-  switch (k) {
-    case CompareKind::SurfaceViscosityOnOff: return "surface_viscosity_on_off";
-    case CompareKind::SurfaceViscositySweep: return "nu_s_sweep";
-    case CompareKind::KeySweep: return "key_sweep";
-  }
-  return "";
-}
-
-// One colour range for all members (DESIGN §3): the preset's own, or the physical-scale default
-// of the member with the largest ν_S, so that a viscosity field is not clipped in any viewport.
-render::RenderSpec shared_render_spec(const ComparePlan& plan) {
-  const CompareMember* widest = &plan.members.front();
-  for (const CompareMember& m : plan.members)
-    if (solver::resolved_surface_viscosity(m.preset.spec) > solver::resolved_surface_viscosity(widest->preset.spec))
-      widest = &m;
-  render::RenderSpec spec = resolve_render_spec(widest->preset);
-  spec.width = plan.base.output.width;
-  spec.height = plan.base.output.height;
-  return spec;
-}
-
 // How many members advance at the same time. Measured on the 2-core machine this was written
 // on (still water, 2 members, dr0 = 0.01, 1 s, 320x180 video, machine shared and loaded): both
 // members at once with one OpenMP thread each took 88 s and 105 s, one at a time with two
@@ -201,9 +159,13 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
   OutputSpec video_output = base.output;
   video_output.vtk = false;  // VTK stays a per-run output (`overtop run`)
   std::unique_ptr<RenderThread> renderer;
-  if (video_output.video || video_output.png)
-    renderer = std::make_unique<RenderThread>(
-        FrameJob{outcome.folder, video_output, shared_render_spec(plan), overlays, "compare.mp4"}, queue_ptrs);
+  std::string video_note;
+  if (video_output.video || video_output.png) {
+    FrameJob job{outcome.folder, video_output, compare_render_spec(plan), overlays, "compare.mp4"};
+    if (n > kMaxSideBySide) job.grid = compare_grid(plan);
+    if (n <= kMaxSideBySide || job.grid) renderer = std::make_unique<RenderThread>(std::move(job), queue_ptrs);
+    else video_note = no_grid_note(plan);
+  }
 
   Progress progress(base.spec.duration, !options.quiet);
   const double interval = base.output.interval();
@@ -282,70 +244,12 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
   members.clear();  // frees the particle sets before the charts are drawn
   renderer.reset();
 
-  // Charts: drawn here, after the render thread (and its GL and ImGui contexts) has gone, so
-  // that only one thread ever uses ImGui's global context at a time.
-  std::vector<ChartMember> chart_members;
-  std::vector<ReportMember> report_members;
-  for (std::size_t k = 0; k < n; ++k) {
-    const CompareMember& m = plan.members[k];
-    const nlohmann::json summary = read_json_file(folders[k] / "summary.json");
-    ChartMember cm{m.label, folders[k], m.swept_value, m.swept_text,
-                   summary.contains("metrics") ? summary["metrics"] : nlohmann::json::object()};
-    if (summary.contains("overtopping")) cm.overtopping = summary["overtopping"];
-    if (summary.contains("surface_viscosity") && summary["surface_viscosity"].contains("enabled"))
-      cm.surface_viscosity = summary["surface_viscosity"]["enabled"].get<bool>();
-    chart_members.push_back(std::move(cm));
-    report_members.push_back({m.label, fs::relative(folders[k], outcome.folder).generic_string(), m.overrides,
-                              m.swept_text, summary});
-  }
-  CompareChartsSpec charts_spec;
-  charts_spec.case_name = base.spec.name;
-  charts_spec.noise_window_start = base.spec.noise_window_start;
-  for (const auto& p : base.spec.probes) charts_spec.probes.push_back(p.name);
-  charts_spec.references = base.references;
-  charts_spec.sweep = plan.is_sweep();
-  charts_spec.swept_key = plan.swept_key;
-  charts_spec.swept_nu_s = plan.kind == CompareKind::SurfaceViscositySweep;
-
-  std::vector<std::string> chart_files;
-  std::string chart_problem;
-  try {
-    const std::vector<NamedChart> charts = compare_charts(charts_spec, chart_members);
-    fs::create_directories(outcome.folder / "charts");
-    render::FrameRenderer chart_renderer(kCompareChartWidth, kCompareChartHeight);
-    render::Frame frame;
-    for (const NamedChart& c : charts) {
-      chart_renderer.draw_chart(c.spec, kCompareChartWidth, kCompareChartHeight, frame);
-      render::write_png((outcome.folder / c.file).string(), frame);
-      chart_files.push_back(c.file);
-    }
-  } catch (const std::exception& e) {
-    chart_problem = std::string("charts failed: ") + e.what();
-  }
-
-  CompareReportSpec report_spec;
-  report_spec.case_name = base.spec.name;
-  report_spec.command = options.command;
-  report_spec.kind = kind_name(plan.kind);
-  report_spec.swept_key = plan.swept_key;
-  report_spec.sets = plan.sets;
-  report_spec.noise_window_start = base.spec.noise_window_start;
-  report_spec.status = status_name(outcome.status);
-  report_spec.message = outcome.message;
-  if (!chart_problem.empty())
-    report_spec.message += (report_spec.message.empty() ? "" : "; ") + chart_problem;
-  report_spec.wall_time_s = seconds_since(wall_start);
-  report_spec.frames = outcome.frames;
-  report_spec.video = video_output.video;
-  report_spec.charts = chart_files;
-  const nlohmann::json report = compare_report_json(report_spec, report_members);
-  write_text(outcome.folder / "report.json", report.dump(2) + "\n");
-  write_text(outcome.folder / "report.md", compare_report_markdown(report));
-
-  if (!chart_problem.empty() && outcome.status == RunStatus::Completed) {
-    outcome.status = RunStatus::Failed;
-    outcome.message = chart_problem;
-  }
+  CompareRunInfo info;
+  info.wall_time_s = seconds_since(wall_start);
+  info.frames = outcome.frames;
+  info.video = video_output.video && video_note.empty();
+  info.video_note = video_note;
+  write_compare_outputs(plan, options, folders, info, outcome);
   return outcome;
 }
 

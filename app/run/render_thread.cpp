@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <optional>
 #include <stdexcept>
 
@@ -47,6 +48,19 @@ std::string RenderThread::warning() const { return warning_; }
 
 void RenderThread::abandon_queues() {
   for (SnapshotQueue* q : queues_) q->abandon();
+}
+
+void RenderThread::draw_grid(render::FrameRenderer& renderer, const std::vector<const solver::Snapshot*>& drawn,
+                             render::Frame& frame) {
+  render::RenderSpec tile_spec = job_.render;
+  tile_spec.width = job_.grid->tile_width;
+  tile_spec.height = job_.grid->tile_height;
+  frame.resize(job_.output.width, job_.output.height);
+  std::fill(frame.rgba.begin(), frame.rgba.end(), std::uint8_t{255});
+  for (std::size_t k = 0; k < drawn.size(); ++k) {
+    renderer.draw(*drawn[k], tile_spec, job_.overlays[k], tile_);
+    render::place_tile(*job_.grid, k, tile_, frame);
+  }
 }
 
 void RenderThread::run() {
@@ -97,7 +111,8 @@ void RenderThread::run() {
         break;
       }
       if (renderer) {
-        if (drawn.size() == 1) renderer->draw(*drawn[0], job_.render, job_.overlays[0], frame);
+        if (job_.grid) draw_grid(*renderer, drawn, frame);
+        else if (drawn.size() == 1) renderer->draw(*drawn[0], job_.render, job_.overlays[0], frame);
         else renderer->draw_side_by_side(drawn, job_.render, job_.overlays, frame);
         if (encoder) encoder->push(frame);
         if (out.png) {

@@ -8,14 +8,21 @@
 #include <exception>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "app/preset/output_spec.h"
 #include "app/run/buffer_queue.h"
+#include "render/frame.h"
+#include "render/frame_grid.h"
 #include "render/render_spec.h"
 #include "solver/snapshot.h"
+
+namespace overtop::render {
+class FrameRenderer;
+}
 
 namespace overtop::app {
 
@@ -28,6 +35,9 @@ struct FrameJob {
   render::RenderSpec render;  // range resolved
   std::vector<render::OverlayInfo> overlays;  // one per queue, in queue order
   std::string video_name = "video.mp4";       // in run_dir
+  // Set: each queue's snapshot is drawn alone into its tile of this grid (compare members too
+  // many to draw side by side); unset: all of them side by side.
+  std::optional<render::FrameGrid> grid = std::nullopt;
 };
 
 class RenderThread {
@@ -49,6 +59,8 @@ class RenderThread {
  private:
   void run();
   void abandon_queues();
+  void draw_grid(render::FrameRenderer& renderer, const std::vector<const solver::Snapshot*>& drawn,
+                 render::Frame& frame);
 
   FrameJob job_;
   std::vector<SnapshotQueue*> queues_;
@@ -59,6 +71,7 @@ class RenderThread {
   std::exception_ptr error_;
   std::string warning_;
   int frames_ = 0;
+  render::Frame tile_;  // one member's picture before it goes into its grid cell
 };
 
 }  // namespace overtop::app

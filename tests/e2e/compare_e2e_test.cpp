@@ -178,6 +178,32 @@ TEST(CompareE2E, NuSweepWritesTheTradeoffCharts) {
   for (const auto& row : report["table"]) EXPECT_EQ(row["values"].size(), 3u) << row.dump();
 }
 
+TEST(CompareE2E, NineMembersAreTiledAndTooManyForTheFrameGetANote) {
+  // Nine members do not fit side by side: a 3×3 grid of 426×240 tiles at 1280×720; at 640×360
+  // a tile would be smaller than 320×180, so there is no compare.mp4 and the report says why.
+  const fs::path dir = fresh_dir("compare_grid");
+  const std::vector<std::string> nine{"--nu-s", "0,1e-4,2e-4,3e-4,4e-4,5e-4,6e-4,7e-4,8e-4", "--set", "duration=0.1"};
+  std::string out;
+  std::vector<std::string> wide = tiny_still_water("compare", nine);
+  wide.insert(wide.end(), {"--set", "output.width=1280", "--set", "output.height=720", "--out", "wide"});
+  ASSERT_EQ(run_overtop(wide, dir, &out), 0) << out;
+  EXPECT_EQ(ffprobe_frames(dir / "wide" / "compare.mp4"), 6);  // t = 0 … 0.1 s every 0.02 s
+  const Rgb frame = decode(dir / "wide" / "compare.mp4", 1280, 720, 3);
+  ASSERT_EQ(frame.width, 1280);
+  for (int cell = 0; cell < 9; ++cell) {  // every tile has a tank drawn in it
+    const int x0 = (cell % 3) * 426, y0 = (cell / 3) * 240;
+    EXPECT_GT(coloured_pixels(frame, x0, x0 + 426, y0, y0 + 240), 200) << "tile " << cell;
+  }
+  std::vector<std::string> small = tiny_still_water("compare", nine);
+  small.insert(small.end(), {"--set", "output.width=640", "--set", "output.height=360", "--out", "small"});
+  ASSERT_EQ(run_overtop(small, dir, &out), 0) << out;
+  EXPECT_FALSE(fs::exists(dir / "small" / "compare.mp4"));
+  const auto report = read_json(dir / "small" / "report.json");
+  EXPECT_TRUE(report["video"].is_null());
+  EXPECT_NE(report.value("video_note", "").find("9 members do not fit a 640x360 frame"), std::string::npos)
+      << report.dump();
+}
+
 TEST(CompareE2E, BadMembersExitTwoAndRunNothing) {
   const fs::path dir = fresh_dir("compare_bad");
   std::string out;
