@@ -193,6 +193,15 @@ ComparePlanResult plan_compare(const CompareRequest& request) {
   plan.sets = request.sets;
   plan.base = std::move(*base.preset);
 
+  const solver::SurfaceViscositySpec& sv = plan.base.spec.surface_viscosity;
+  if (!request.nu_s && !request.sweep && !sv.nu && !sv.coefficient) {
+    // Off and on needs an "on" to compare with: say so at the block, not as a --set problem.
+    result.problems.push_back({request.preset_file.string(), "/surface_viscosity",
+                               "a surface viscosity (\"nu\" in m^2/s or \"coefficient\") for compare's \"on\" "
+                               "member, or --nu-s v1,v2,... to give them",
+                               "neither"});
+    return result;
+  }
   if (request.nu_s) {
     plan_nu_sweep(*request.nu_s, plan, result.problems);
   } else if (request.sweep) {
@@ -207,10 +216,14 @@ ComparePlanResult plan_compare(const CompareRequest& request) {
   // video, and its resolved.json should say what its folder holds.
   const std::vector<std::string> no_frames{"output.video=false", "output.png=false", "output.vtk=false"};
   for (CompareMember& m : plan.members) {
-    std::vector<std::string> sets = request.sets;
+    // Each override's problems name the flag it came from.
+    const std::string member_flag = request.nu_s ? kNuSFlag : request.sweep ? kSweepFlag : "compare";
+    std::vector<std::string> sets = request.sets, flags(request.sets.size(), "--set");
     sets.insert(sets.end(), m.overrides.begin(), m.overrides.end());
+    flags.resize(sets.size(), member_flag);
     sets.insert(sets.end(), no_frames.begin(), no_frames.end());
-    LoadResult loaded = load_preset(request.preset_file, sets);
+    flags.resize(sets.size(), "compare");
+    LoadResult loaded = load_preset(request.preset_file, sets, flags);
     if (!loaded.ok()) {
       for (Problem& p : loaded.problems) add_once(result.problems, std::move(p));
       continue;

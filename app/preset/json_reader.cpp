@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <set>
 
 namespace overtop::app {
 namespace {
@@ -104,6 +106,56 @@ std::string list_names(const std::vector<std::string>& names) {
   return text;
 }
 
+// nlohmann keeps the last of two equal keys without a word; a parser callback sees every key and
+// refuses the second, at its JSON pointer. Tracks the pointer of each open object and array.
+class DuplicateKeys {
+ public:
+  DuplicateKeys(const std::string& file, std::vector<Problem>& problems) : file_(file), problems_(problems) {}
+
+  bool operator()(int, json::parse_event_t event, json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        open_.push_back({open_.empty() ? std::string() : child_of_top(), event == json::parse_event_t::object_start, {}, {}, 0});
+        break;
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        open_.pop_back();
+        break;
+      case json::parse_event_t::key: {
+        Open& top = open_.back();
+        top.key = parsed.get<std::string>();
+        if (!top.keys.insert(top.key).second)
+          problems_.push_back({file_, child_pointer(top.pointer, top.key), "each key once in an object",
+                               json_quoted(top.key) + " a second time (which would silently replace the first)"});
+        break;
+      }
+      case json::parse_event_t::value:
+        if (!open_.empty() && !open_.back().object) ++open_.back().index;
+        break;
+    }
+    return true;
+  }
+
+ private:
+  struct Open {
+    std::string pointer;
+    bool object;
+    std::string key;            // object: the key being read
+    std::set<std::string> keys;  // object: keys seen so far
+    std::size_t index = 0;       // array: the element being read
+  };
+  // The pointer of the value starting now inside the innermost open container.
+  std::string child_of_top() {
+    Open& top = open_.back();
+    return top.object ? child_pointer(top.pointer, top.key) : child_pointer(top.pointer, top.index++);
+  }
+
+  const std::string& file_;
+  std::vector<Problem>& problems_;
+  std::vector<Open> open_;
+};
+
 }  // namespace
 
 std::optional<json> parse_json(std::string_view text, const std::string& file,
@@ -115,7 +167,9 @@ std::optional<json> parse_json(std::string_view text, const std::string& file,
     return std::nullopt;
   }
   try {
-    return json::parse(text);
+    DuplicateKeys duplicates(file, problems);
+    json doc = json::parse(text, std::ref(duplicates));
+    return doc;
   } catch (const json::parse_error& e) {
     // e.byte is the 1-based index of the last byte read, the one that broke the syntax.
     std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;

@@ -25,7 +25,8 @@ namespace overtop::app {
 inline constexpr int kMaxJsonDepth = 64;
 
 /// Parses `text`. On failure adds one Problem naming `file` (with line and column for syntax
-/// errors) and returns nullopt.
+/// errors) and returns nullopt. A key repeated in one object is a Problem at its JSON pointer
+/// (one per repeat); the document is still returned, so that its other problems are found too.
 std::optional<nlohmann::json> parse_json(std::string_view text, const std::string& file,
                                          std::vector<Problem>& problems);
 

@@ -6,12 +6,14 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "app/io/csv_reader.h"
 #include "app/preset/json_reader.h"
 #include "render/colormap.h"
 #include "solver/probes/wave_gauge.h"
@@ -46,12 +48,15 @@ bool is_under(const std::string& pointer, const std::string& root) {
 struct Override {
   std::vector<std::string> path;  // key.path split at dots
   json value;
+  std::string flag;  // the command-line flag it came from ("--set", "--sweep", …): its problems name it
 };
 
 // Splits "a.b.0.c=value"; a problem (and nullopt) when there is no '=' or an empty segment.
-std::optional<Override> parse_override(const std::string& argument, std::vector<Problem>& problems) {
+std::optional<Override> parse_override(const std::string& argument, const std::string& flag,
+                                       std::vector<Problem>& problems) {
   std::size_t eq = argument.find('=');
   Override o;
+  o.flag = flag;
   if (eq != std::string::npos && eq > 0) {
     std::string key = argument.substr(0, eq);
     std::size_t start = 0;
@@ -65,13 +70,28 @@ std::optional<Override> parse_override(const std::string& argument, std::vector<
   bool ok = !o.path.empty();
   for (const std::string& segment : o.path) ok = ok && !segment.empty();
   if (!ok) {
-    problems.push_back({kSetFile, "", "key.path=value", json_quoted(argument)});
+    problems.push_back({flag, "", "key.path=value", json_quoted(argument)});
     return std::nullopt;
   }
   std::string text = argument.substr(eq + 1);
-  std::vector<Problem> ignored;  // not JSON: the value is the string itself
-  std::optional<json> parsed = parse_json(text, kSetFile, ignored);
-  o.value = parsed ? *parsed : json(text);
+  std::string pointer;
+  for (const std::string& segment : o.path) pointer = child_pointer(pointer, segment);
+  // A number past the range of a double is no JSON value either, but it is not a string.
+  char* end = nullptr;
+  errno = 0;
+  const double number = std::strtod(text.c_str(), &end);
+  if (!text.empty() && *end == '\0' && errno == ERANGE && std::isinf(number)) {
+    problems.push_back({flag, pointer, "a number within the range of a double (magnitude below 1.8e308)",
+                        text + " (out of range)"});
+    return std::nullopt;
+  }
+  std::vector<Problem> json_problems;
+  std::optional<json> parsed = parse_json(text, flag, json_problems);
+  if (parsed && !json_problems.empty()) {  // valid JSON with a repeated key: refused as in a file
+    for (Problem& p : json_problems) problems.push_back({flag, pointer + p.pointer, p.expected, p.found});
+    return std::nullopt;
+  }
+  o.value = parsed ? *parsed : json(text);  // not JSON: the value is the string itself
   return o;
 }
 
@@ -100,13 +120,13 @@ std::optional<std::string> apply_override(json& doc, const Override& o, std::vec
       if (!is_index(segment) || std::stoul(segment) >= node->size()) {
         std::string range = node->empty() ? "none, the array is empty"
                                           : "0 to " + std::to_string(node->size() - 1);
-        problems.push_back({kSetFile, pointer, "an array index (" + range + ")", json_quoted(segment)});
+        problems.push_back({o.flag, pointer, "an array index (" + range + ")", json_quoted(segment)});
         return std::nullopt;
       }
       pointer = child_pointer(pointer, std::stoul(segment));
       node = &(*node)[std::stoul(segment)];
     } else {
-      problems.push_back({kSetFile, pointer, "an object or array to hold " + json_quoted(segment),
+      problems.push_back({o.flag, pointer, "an object or array to hold " + json_quoted(segment),
                           describe(*node)});
       return std::nullopt;
     }
@@ -269,28 +289,20 @@ void read_probes(JsonObject root, const std::filesystem::path& preset_dir, solve
 void read_paddle_file(JsonObject& obj, const std::filesystem::path& preset_dir, solver::WaveSpec& w) {
   std::filesystem::path path(w.file);
   if (path.is_relative()) path = preset_dir / path;
-  std::ifstream in(path);
-  if (!in) {
-    obj.add_problem("file", "a readable CSV file (time [s], displacement [m]) relative to the preset",
-                    json_quoted(w.file) + " (" + std::strerror(errno) + ")");
+  const std::string expected = "a CSV file of two columns (time [s], displacement [m]) relative to the preset";
+  CsvColumns csv;
+  try {
+    csv = read_csv_columns(path);
+  } catch (const CsvError& e) {
+    obj.add_problem("file", expected, json_quoted(w.file) + " (" + e.detail() + ")");
     return;
   }
-  std::string line;
-  std::getline(in, line);  // header
-  for (int row = 2; std::getline(in, line); ++row) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    double t = 0.0, x = 0.0;
-    char comma = 0;
-    std::istringstream ls(line);
-    if (!(ls >> t >> comma >> x) || comma != ',' || !std::isfinite(t) || !std::isfinite(x)) {
-      obj.add_problem("file", "rows \"time, displacement\" of two numbers",
-                      json_quoted(w.file) + " line " + std::to_string(row) + ": " + json_quoted(line));
-      return;
-    }
-    w.file_time.push_back(t);
-    w.file_displacement.push_back(x);
+  if (csv.header.size() != 2) {
+    obj.add_problem("file", expected, json_quoted(w.file) + " (" + std::to_string(csv.header.size()) + " columns)");
+    return;
   }
+  w.file_time = csv.columns[csv.header[0]];
+  w.file_displacement = csv.columns[csv.header[1]];
 }
 
 // DESIGN §4 `waves` and `damping_zone`, and the Mansard & Funke gauges.
@@ -411,13 +423,20 @@ void read_output(JsonObject root, double duration, OutputSpec& out) {
   need(obj, "fps", out.fps > 0.0, "a number > 0 (frames per video second)", out.fps);
   out.playback = obj.number("playback", out.playback);
   need(obj, "playback", out.playback > 0.0, "a number > 0 (simulated seconds per video second)", out.playback);
-  // The output instants drive snapshots, CSV rows and frames; a typo in fps must not ask for
-  // millions of them.
-  constexpr double kMaxInstants = 1e6;
-  if (out.fps > 0.0 && out.playback > 0.0 && duration > 0.0 && duration / out.interval() > kMaxInstants)
-    obj.add_problem("fps", "at most 1e+06 output instants (duration x fps / playback)",
-                    fmt::format("{}", out.fps) + " (" + fmt::format("{}", std::ceil(duration / out.interval())) +
-                        " instants)");
+  // The output instants drive snapshots, CSV rows and frames: at most a million. Blamed on fps
+  // only when it asks for more than 1e4 per simulated second (an interval under 0.1 ms, a typo);
+  // otherwise the duration is what is too long.
+  constexpr double kMaxInstants = 1e6, kMaxInstantsPerSecond = 1e4;
+  if (out.fps > 0.0 && out.playback > 0.0 && duration > 0.0 && duration / out.interval() > kMaxInstants) {
+    const std::string instants = fmt::format("{:.3g} instants", std::ceil(duration / out.interval()));
+    if (1.0 / out.interval() > kMaxInstantsPerSecond)
+      obj.add_problem("fps", "at most 1e+06 output instants (duration x fps / playback)",
+                      fmt::format("{} ({})", out.fps, instants));
+    else
+      root.add_problem("duration", "at most 1e+06 output instants (duration x output.fps / output.playback)",
+                       fmt::format("{} s ({} at {} fps, {} s per video second)", duration, instants, out.fps,
+                                   out.playback));
+  }
   for (const char* key : {"width", "height"}) {
     int& size = std::string_view(key) == "width" ? out.width : out.height;
     size = obj.integer(key, size);
@@ -485,21 +504,65 @@ std::optional<Problem> memory_problem(const solver::CaseSpec& spec, const std::s
                  fmt::format("{} (about {:.3g} particles, {:.3g} GB)", spec.dr0, count, bytes / 1e9)};
 }
 
+// An analysis window (start time) that the file places inside its own duration.
+struct AnalysisWindow {
+  const char* pointer;
+  const char* key;  // as --set takes it
+  double* start;
+  bool closed;  // start may equal the duration
+};
+
+// `--set duration=…` alone shortens a preset: an analysis window that would then start past the
+// end is moved to the same fraction of the run, with a warning naming it, rather than refused as
+// if the file were wrong. A window the --set also gives, or one the file itself puts past its own
+// duration, is left for check() to refuse.
+void fit_windows_to_duration(const std::string& file, double file_duration, const std::vector<std::string>& roots,
+                             solver::CaseSpec& spec, json& resolved, std::vector<Problem>& warnings) {
+  auto overridden = [&](const std::string& pointer) {
+    return std::any_of(roots.begin(), roots.end(), [&](const std::string& r) { return is_under(pointer, r); });
+  };
+  const double d = spec.duration;
+  if (!overridden("/duration") || !(file_duration > 0.0) || !(d > 0.0) || !std::isfinite(d) || d >= file_duration)
+    return;
+  for (const AnalysisWindow& w :
+       {AnalysisWindow{"/metrics/noise_window_start", "metrics.noise_window_start", &spec.noise_window_start, true},
+        AnalysisWindow{"/reflection_analysis/from_t", "reflection_analysis.from_t", &spec.reflection.from_t, false}}) {
+    const double start = *w.start;
+    const bool outside = w.closed ? start > d : start >= d;
+    const bool file_fits = w.closed ? start <= file_duration : start < file_duration;
+    if (!outside || !file_fits || overridden(w.pointer)) continue;
+    *w.start = start * d / file_duration;
+    resolved[json::json_pointer(w.pointer)] = *w.start;
+    warnings.push_back({file, w.pointer, fmt::format("a start within the run's {} s (--set duration)", d),
+                        fmt::format("{} s; moved to {} s, the same fraction of the file's {} s (--set {}=... "
+                                    "to choose another)",
+                                    start, *w.start, file_duration, w.key)});
+  }
+}
+
 }  // namespace
 
 LoadResult load_preset_text(std::string_view text, const std::string& file,
-                            const std::vector<std::string>& set_overrides) {
+                            const std::vector<std::string>& set_overrides, const std::vector<std::string>& flags) {
   LoadResult result;
   std::vector<Override> overrides;
   std::optional<json> doc = parse_json(text, file, result.problems);
-  for (const std::string& argument : set_overrides)
-    if (auto o = parse_override(argument, result.problems)) overrides.push_back(*o);
+  for (std::size_t i = 0; i < set_overrides.size(); ++i)
+    if (auto o = parse_override(set_overrides[i], i < flags.size() ? flags[i] : kSetFile, result.problems))
+      overrides.push_back(*o);
   if (!doc) return result;
 
-  std::vector<std::string> override_roots;
+  // The file's own duration, before any --set: what its analysis windows were placed in.
+  double file_duration = solver::CaseSpec{}.duration;
+  if (doc->is_object() && doc->contains("duration") && (*doc)["duration"].is_number())
+    file_duration = (*doc)["duration"].get<double>();
+  std::vector<std::string> override_roots, root_flags;
   if (doc->is_object())
     for (const Override& o : overrides)
-      if (auto root = apply_override(*doc, o, result.problems)) override_roots.push_back(*root);
+      if (auto root = apply_override(*doc, o, result.problems)) {
+        override_roots.push_back(*root);
+        root_flags.push_back(o.flag);
+      }
 
   Preset preset;
   preset.source = file;
@@ -508,6 +571,9 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
               std::filesystem::path(file).parent_path(), preset);
   reader.report_unknown_keys();
   std::vector<Problem> found = reader.problems();
+  json resolved = reader.resolved();
+  std::vector<Problem> window_warnings;
+  fit_windows_to_duration(file, file_duration, override_roots, preset.spec, resolved, window_warnings);
 
   // A value the reader already refused was replaced by its default; what check() says about
   // it (or about what contains it) would be noise.
@@ -523,20 +589,22 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
     if (auto p = memory_problem(preset.spec, file)) found.push_back(*p);
 
   for (Problem& p : found)
-    for (const std::string& root : override_roots)
-      if (is_under(p.pointer, root)) p.file = kSetFile;
+    for (std::size_t i = 0; i < override_roots.size(); ++i)
+      if (is_under(p.pointer, override_roots[i])) p.file = root_flags[i];
   result.problems.insert(result.problems.end(), found.begin(), found.end());
 
   if (result.problems.empty()) {
+    result.warnings = std::move(window_warnings);
     for (const solver::SpecProblem& w : solver::fill_warnings(preset.spec))
       result.warnings.push_back({file, w.path, w.expected, w.found});
-    preset.resolved = reader.resolved();
+    preset.resolved = std::move(resolved);
     result.preset = std::move(preset);
   }
   return result;
 }
 
-LoadResult load_preset(const std::filesystem::path& file, const std::vector<std::string>& set_overrides) {
+LoadResult load_preset(const std::filesystem::path& file, const std::vector<std::string>& set_overrides,
+                       const std::vector<std::string>& flags) {
   const std::string name = file.string();
   auto refuse = [&](std::string expected, std::string found) {
     LoadResult result;
@@ -563,7 +631,7 @@ LoadResult load_preset(const std::filesystem::path& file, const std::vector<std:
     if (text.size() > kMaxPresetBytes) return refuse("a file of at most 16 MiB", "a larger one");
   }
   if (in.bad()) return refuse("a readable preset file", std::strerror(errno));
-  return load_preset_text(text, name, set_overrides);
+  return load_preset_text(text, name, set_overrides, flags);
 }
 
 }  // namespace overtop::app

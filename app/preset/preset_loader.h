@@ -41,12 +41,16 @@ struct LoadResult {
 
 /// Reads `file` and applies `set_overrides` ("key.path=value"; the value is parsed as JSON
 /// if it parses, else taken as a string; array elements by index: "walls.0.layers=4").
-/// Problems name the file as it was given.
-LoadResult load_preset(const std::filesystem::path& file, const std::vector<std::string>& set_overrides);
+/// Problems name the file as it was given; problems at or under a key an override wrote name
+/// the override's command-line flag instead: flags[i] for set_overrides[i] ("--sweep", …),
+/// "--set" where flags is shorter.
+LoadResult load_preset(const std::filesystem::path& file, const std::vector<std::string>& set_overrides,
+                       const std::vector<std::string>& flags = {});
 
 /// The same for preset text already in memory; `file` is the name problems give it, and its
 /// stem is the default `name`.
 LoadResult load_preset_text(std::string_view text, const std::string& file,
-                            const std::vector<std::string>& set_overrides);
+                            const std::vector<std::string>& set_overrides,
+                            const std::vector<std::string>& flags = {});
 
 }  // namespace overtop::app

@@ -32,9 +32,9 @@ std::optional<ProbeReference> read_probe_reference(JsonObject obj, const std::st
   CsvColumns csv;
   try {
     csv = read_csv_columns(r.file);
-  } catch (const std::exception& e) {
+  } catch (const CsvError& e) {
     std::string found = json_quoted(file);
-    found.append(" (").append(e.what()).append(")");
+    found.append(" (").append(e.detail()).append(")");
     obj.add_problem("file", "a readable CSV file of numbers relative to the preset", found);
     return std::nullopt;
   }
@@ -50,6 +50,10 @@ std::optional<ProbeReference> read_probe_reference(JsonObject obj, const std::st
     ok = false;
   }
   if (!ok || r.time_column.empty() || r.value_column.empty()) return std::nullopt;
+  if (csv.rows() == 0) {
+    obj.add_problem("file", "a CSV file with at least one row of numbers", json_quoted(file) + " (a header only)");
+    return std::nullopt;
+  }
   for (double t : csv.columns[r.time_column]) r.times.push_back(t * r.time_scale);
   for (double v : csv.columns[r.value_column]) r.values.push_back(v * r.value_scale);
   return r;

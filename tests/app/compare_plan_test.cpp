@@ -98,15 +98,43 @@ TEST(ComparePlan, RefusesBadRequestsWithEveryProblem) {
             std::string::npos);
   r.sweep = "solver.cfl";
   EXPECT_EQ(format_problems(plan_compare(r).problems), "--sweep: expected key.path=v1,v2,..., found \"solver.cfl\"\n");
-  // A bad value is the loader's usual line, once, naming --set.
+  // A bad value is the loader's usual line, once, naming the flag it came from.
   r.sweep = "solver.cfl=0.2,-3";
   result = plan_compare(r);
   ASSERT_EQ(result.problems.size(), 1u) << format_problems(result.problems);
-  EXPECT_EQ(result.problems[0].file, "--set");
-  EXPECT_EQ(result.problems[0].pointer, "/solver/cfl");
+  EXPECT_EQ(format_problem(result.problems[0]), "--sweep: /solver/cfl: expected a number in (0, 1], found -3");
+  r.sweep = "solver.cfl=1e400,0.2";
+  result = plan_compare(r);
+  ASSERT_EQ(result.problems.size(), 1u) << format_problems(result.problems);
+  EXPECT_EQ(format_problem(result.problems[0]),
+            "--sweep: /solver/cfl: expected a number within the range of a double (magnitude below 1.8e308), "
+            "found 1e400 (out of range)");
+  r.sweep = "solver.nosuch=1,2";
+  result = plan_compare(r);
+  ASSERT_EQ(result.problems.size(), 1u) << format_problems(result.problems);
+  EXPECT_EQ(result.problems[0].file, "--sweep");
+  EXPECT_EQ(result.problems[0].pointer, "/solver/nosuch");
+  // The user's own --set keeps its name beside a sweep.
+  CompareRequest both = request({"solver.h_over_dr0=9"});
+  both.sweep = "solver.cfl=0.1,0.2";
+  result = plan_compare(both);
+  ASSERT_EQ(result.problems.size(), 1u) << format_problems(result.problems);
+  EXPECT_EQ(format_problem(result.problems[0]), "--set: /solver/h_over_dr0: expected a number in [1, 3], found 9");
   // A bad --set is reported once, from the preset itself, before any member is made.
   result = plan_compare(request({"dr0=-1"}));
   EXPECT_EQ(result.problems.size(), 1u) << format_problems(result.problems);
+}
+
+TEST(ComparePlan, OffAndOnWithoutASurfaceViscosityNamesTheBlockNotASet) {
+  CompareRequest r;
+  r.preset_file = fs::path(OVERTOP_SOURCE_DIR) / "tests/app/data/minimal.json";
+  const ComparePlanResult result = plan_compare(r);
+  EXPECT_EQ(format_problems(result.problems),
+            r.preset_file.string() +
+                ": /surface_viscosity: expected a surface viscosity (\"nu\" in m^2/s or \"coefficient\") for "
+                "compare's \"on\" member, or --nu-s v1,v2,... to give them, found neither\n");
+  r.nu_s = "0,0.001";
+  EXPECT_TRUE(plan_compare(r).ok()) << format_problems(plan_compare(r).problems);
 }
 
 TEST(ComparePlan, SplitsValuesOutsideBracketsAndQuotes) {

@@ -93,5 +93,35 @@ TEST(PresetOverrides, DeepValueIsTakenAsText) {
             "--set: /dr0: expected a number, found a string \"" + std::string(59, '[') + "...\n");
 }
 
+TEST(PresetOverrides, NumbersPastARangeOfADoubleAreOutOfRangeNotStrings) {
+  EXPECT_EQ(problems({"dr0=1e400"}),
+            "--set: /dr0: expected a number within the range of a double (magnitude below 1.8e308), found 1e400 (out "
+            "of range)\n");
+  EXPECT_EQ(problems({"solver.cfl=-2e999", "duration=0.05"}),
+            "--set: /solver/cfl: expected a number within the range of a double (magnitude below 1.8e308), found "
+            "-2e999 (out of range)\n");
+  // Still a string where it is one (a name), and a plain typo is still "a string".
+  EXPECT_EQ(problems({"dr0=0.01x"}), "--set: /dr0: expected a number, found a string \"0.01x\"\n");
+}
+
+TEST(PresetOverrides, ADurationTooLongForItsOutputInstantsIsBlamedOnTheDuration) {
+  EXPECT_EQ(problems({"duration=1e300"}),
+            "--set: /duration: expected at most 1e+06 output instants (duration x output.fps / output.playback), "
+            "found 1e+300 s (1.2e+302 instants at 30 fps, 0.25 s per video second)\n");
+  EXPECT_EQ(problems({"duration=10000"}),
+            "--set: /duration: expected at most 1e+06 output instants (duration x output.fps / output.playback), "
+            "found 10000 s (1.2e+06 instants at 30 fps, 0.25 s per video second)\n");
+  // A frame rate past 1e4 instants per simulated second is the typo, whatever the duration.
+  EXPECT_EQ(problems({"output.fps=3e6"}),
+            "--set: /output/fps: expected at most 1e+06 output instants (duration x fps / playback), found 3000000 "
+            "(1.2e+06 instants)\n");
+}
+
+TEST(PresetOverrides, RepeatedKeysInsideASetValueAreRefused) {
+  EXPECT_EQ(problems({"solver={\"cfl\": 0.2, \"cfl\": 0.3}"}),
+            "--set: /solver/cfl: expected each key once in an object, found \"cfl\" a second time (which would "
+            "silently replace the first)\n");
+}
+
 }  // namespace
 }  // namespace overtop::app

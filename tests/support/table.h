@@ -4,12 +4,12 @@
 // (tests/support/solver_run.h), and the few operations the tests do on one.
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "app/io/csv_reader.h"
 
 namespace overtop::test {
 
@@ -30,23 +30,13 @@ struct Table {
   }
 };
 
+// Through the program's own strict reader (app/io/csv_reader.h), so that a test never reads a
+// short row or a repeated header differently from the program.
 inline Table read_csv(const std::filesystem::path& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read " + path.string());
+  app::CsvColumns csv = app::read_csv_columns(path);
   Table t;
-  std::string line, cell;
-  // Reference files may carry Windows line ends.
-  auto chomp = [](std::string& l) { if (!l.empty() && l.back() == '\r') l.pop_back(); };
-  std::getline(f, line);
-  chomp(line);
-  std::stringstream hs(line);
-  while (std::getline(hs, cell, ',')) t.header.push_back(cell);
-  while (std::getline(f, line)) {
-    chomp(line);
-    if (line.empty()) continue;
-    std::stringstream ls(line);
-    for (std::size_t c = 0; std::getline(ls, cell, ','); ++c) t.columns[t.header.at(c)].push_back(std::stod(cell));
-  }
+  t.header = std::move(csv.header);
+  t.columns = std::move(csv.columns);
   return t;
 }
 
