@@ -534,7 +534,7 @@ void fit_windows_to_duration(const std::string& file, double file_duration, cons
     *w.start = start * d / file_duration;
     resolved[json::json_pointer(w.pointer)] = *w.start;
     warnings.push_back({file, w.pointer, fmt::format("a start within the run's {} s (--set duration)", d),
-                        fmt::format("{} s; moved to {} s, the same fraction of the file's {} s (--set {}=... "
+                        fmt::format("{} s; moved to {:.4g} s, the same fraction of the file's {} s (--set {}=... "
                                     "to choose another)",
                                     start, *w.start, file_duration, w.key)});
   }
