@@ -43,6 +43,7 @@ endif()
 
 add_executable(overtop main.cpp)
 target_link_libraries(overtop PRIVATE overtop_app CLI11::CLI11 overtop_warnings overtop_sanitize)
+target_compile_definitions(overtop PRIVATE OVERTOP_VERSION="${PROJECT_VERSION}")
 if(OVERTOP_GUI)
   target_link_libraries(overtop PRIVATE overtop_gui)
 endif()

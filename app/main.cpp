@@ -1,10 +1,12 @@
 // overtop: run, compare and check SPH presets, or watch one in a window (gui). Exit codes:
-// 0 done, 1 run failed, 2 bad input (preset, --set, output folder, gui script), 3 gui without a
-// display, 130 interrupted.
+// 0 done, 1 run failed, 2 bad input (command line, preset, --set, output folder, gui script),
+// 3 gui without a display, 130 interrupted by Ctrl-C (SIGINT), 143 by SIGTERM.
 #include <omp.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <csignal>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -16,6 +18,7 @@
 #include "app/gui/window.h"
 #endif
 #include "app/run/interrupt.h"
+#include "app/preset/json_reader.h"
 #include "app/preset/preset_loader.h"
 #include "app/run/run_case.h"
 #include "app/run/run_folder.h"
@@ -27,7 +30,9 @@ using namespace overtop::app;
 constexpr int kExitFailed = 1;
 constexpr int kExitBadInput = 2;
 constexpr int kExitNoDisplay = 3;
-constexpr int kExitInterrupted = 130;
+
+// 128 + the signal, as a shell reports a process killed by it; SIGINT when the flag was set otherwise.
+int exit_interrupted() { return 128 + (interrupt_signal() ? interrupt_signal() : SIGINT); }
 
 // Idle OpenMP threads must sleep, not spin: two cores are shared with llvmpipe and x264
 // (DESIGN §3). libgomp reads OMP_WAIT_POLICY once, before main, so set it and re-execute.
@@ -40,7 +45,7 @@ void ensure_passive_openmp(char** argv) {
 int exit_code(RunStatus status) {
   switch (status) {
     case RunStatus::Completed: return 0;
-    case RunStatus::Interrupted: return kExitInterrupted;
+    case RunStatus::Interrupted: return exit_interrupted();
     case RunStatus::Failed: return kExitFailed;
   }
   return kExitFailed;
@@ -123,7 +128,7 @@ int gui(const GuiOptions& options) {
     std::cerr << outcome.message;
     if (outcome.message.back() != '\n') std::cerr << "\n";
   }
-  if (outcome.exit_code == 0 && interrupt_flag().load()) return kExitInterrupted;
+  if (outcome.exit_code == 0 && interrupt_flag().load()) return exit_interrupted();
   return outcome.exit_code;
 }
 #endif
@@ -146,6 +151,10 @@ int main(int argc, char** argv) {
 
   CLI::App app{"Overtop: SPH simulation of coastal free-surface flows, rendered headless"};
   app.require_subcommand(1);
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return std::string("overtop: ") + e.what() + "; see overtop --help\n";
+  });
+  app.set_version_flag("--version", std::string("overtop ") + OVERTOP_VERSION);
 
   std::vector<std::string> sets;
   int threads = 0;
@@ -198,7 +207,24 @@ int main(int argc, char** argv) {
   gui_command->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 256));
 #endif
 
-  CLI11_PARSE(app, argc, argv);
+  // CLI11 would call a word that is no subcommand a missing subcommand; name it instead.
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+  if (argc > 1 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+    const std::string suggestion = closest_key(argv[1], names);
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    std::cerr << "overtop: unknown command " << json_quoted(argv[1]) << "; expected one of " << list
+              << (suggestion.empty() ? "" : " (did you mean " + suggestion + "?)") << "; see overtop --help\n";
+    return kExitBadInput;
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version are "errors" with code 0; every other is bad input (README: exit 2),
+    // not CLI11's own codes (105, 106, 109 …).
+    return app.exit(e) == 0 ? 0 : kExitBadInput;
+  }
   if (threads > 0) omp_set_num_threads(threads);
   if (!out_dir.empty()) options.out = out_dir;
 

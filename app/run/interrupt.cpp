@@ -6,7 +6,11 @@ namespace overtop::app {
 
 namespace {
 std::atomic<bool> g_interrupted{false};
-extern "C" void on_signal(int) { g_interrupted.store(true); }
+std::atomic<int> g_signal{0};  // lock-free, so safe to store from a handler
+extern "C" void on_signal(int signal) {
+  g_signal.store(signal);
+  g_interrupted.store(true);
+}
 }  // namespace
 
 void install_interrupt_handler() {
@@ -18,5 +22,7 @@ void install_interrupt_handler() {
 }
 
 std::atomic<bool>& interrupt_flag() { return g_interrupted; }
+
+int interrupt_signal() { return g_signal.load(); }
 
 }  // namespace overtop::app

@@ -9,4 +9,8 @@ namespace overtop::app {
 void install_interrupt_handler();
 std::atomic<bool>& interrupt_flag();
 
+/// The signal that set the flag (SIGINT or SIGTERM), 0 when none did; the exit code of an
+/// interrupted run is 128 + it, as a shell reports a process that signal killed (130, 143).
+int interrupt_signal();
+
 }  // namespace overtop::app
