@@ -88,6 +88,28 @@ void add_paddle(const CaseSpec& spec, const WallSpec& paddle, Particles& p) {
 
 }  // namespace
 
+std::vector<std::vector<Vec2>> fluid_points_by_block(const CaseSpec& spec) {
+  std::vector<WallSpec> all_walls = case_walls(spec);
+  const WallSpec paddle = paddle_wall(spec);
+  if (!paddle.points.empty()) all_walls.push_back(paddle);
+  const std::vector<WallBand> bands = wall_bands(all_walls, spec);
+
+  std::vector<std::vector<Vec2>> blocks;
+  for (const FluidSpec& block : spec.fluid) {
+    FluidSpec b = block;
+    Real top = 0.0;
+    if (b.box) {
+      top = b.box->max[1];
+      b.box->max[1] += std::abs(spec.initial_wave_amplitude);
+    }
+    auto keep = [&](const Vec2& x) {
+      return (!b.box || x[1] < top + initial_elevation(spec, x[0])) && clear_of_walls(x, bands, spec.dr0);
+    };
+    blocks.push_back(fill_fluid(b, spec.dr0, keep));
+  }
+  return blocks;
+}
+
 State build_initial_state(const CaseSpec& spec) {
   const Real dr0 = spec.dr0;
   const Real rho0 = spec.solver.rho0;
@@ -98,24 +120,10 @@ State build_initial_state(const CaseSpec& spec) {
   Particles& p = state.particles;
 
   const std::vector<WallSpec> walls = case_walls(spec);
-  std::vector<WallSpec> all_walls = walls;
   const WallSpec paddle = paddle_wall(spec);
-  if (!paddle.points.empty()) all_walls.push_back(paddle);
-  const std::vector<WallBand> bands = wall_bands(all_walls, spec);
 
   std::vector<Vec2> fluid;
-  for (const FluidSpec& block : spec.fluid) {
-    FluidSpec b = block;
-    Real top = 0.0;
-    if (b.box) {
-      top = b.box->max[1];
-      b.box->max[1] += std::abs(spec.initial_wave_amplitude);
-    }
-    auto keep = [&](const Vec2& x) {
-      return (!b.box || x[1] < top + initial_elevation(spec, x[0])) && clear_of_walls(x, bands, dr0);
-    };
-    for (const Vec2& x : fill_fluid(b, dr0, keep)) fluid.push_back(x);
-  }
+  for (const std::vector<Vec2>& block : fluid_points_by_block(spec)) fluid.insert(fluid.end(), block.begin(), block.end());
 
   // Hydrostatic start: each particle's depth below the top of its own lattice column.
   std::map<long long, Real> column_top;

@@ -15,6 +15,10 @@ struct WallBand {
 };
 std::vector<WallBand> wall_bands(const std::vector<WallSpec>& walls, const CaseSpec& spec);
 
+// Each fluid block's particles, in block order, as the initial state lays them (lattice points
+// clear of the walls, under the initial wave): what check() looks at for empty and overlapping blocks.
+std::vector<std::vector<Vec2>> fluid_points_by_block(const CaseSpec& spec);
+
 State build_initial_state(const CaseSpec& spec);
 
 }  // namespace overtop::solver

@@ -12,7 +12,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
+#include <unordered_map>
+#include <utility>
 
 namespace overtop::solver {
 namespace {
@@ -138,6 +141,38 @@ std::optional<std::string> wall_hit(const Block& block, const Vec2& a, const Vec
   return std::nullopt;
 }
 
+// Points by lattice cell of size dr0, to find in O(1) whether a new point lies closer than dr0/2
+// to one already added (and whose it is): two particles that close double the mass there.
+class PointIndex {
+ public:
+  explicit PointIndex(Real dr0) : dr0_(dr0) {}
+  void add(const Vec2& p, std::size_t owner) { cells_[cell(p)].push_back({p, owner}); }
+  std::optional<std::size_t> owner_near(const Vec2& p) const {
+    const auto [cx, cy] = cell(p);
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy) {
+        auto it = cells_.find({cx + dx, cy + dy});
+        if (it == cells_.end()) continue;
+        for (const auto& [q, owner] : it->second)
+          if ((q - p).norm() < 0.5 * dr0_ * (1.0 - 1e-9)) return owner;
+      }
+    return std::nullopt;
+  }
+
+ private:
+  using Cell = std::pair<long long, long long>;
+  struct CellHash {
+    std::size_t operator()(const Cell& c) const {
+      return std::hash<long long>()(c.first) ^ (std::hash<long long>()(c.second) * 0x9E3779B97F4A7C15ull);
+    }
+  };
+  Cell cell(const Vec2& p) const {
+    return {static_cast<long long>(std::floor(p.x() / dr0_)), static_cast<long long>(std::floor(p.y() / dr0_))};
+  }
+  Real dr0_;
+  std::unordered_map<Cell, std::vector<std::pair<Vec2, std::size_t>>, CellHash> cells_;
+};
+
 class Checker {
  public:
   explicit Checker(const CaseSpec& spec) : spec_(spec) {}
@@ -151,7 +186,11 @@ class Checker {
     bool fluid_ok = check_fluid(domain_ok);
     bool count_ok = check_particle_count();
     bool structure_ok = check_structure(domain_ok);
-    if (walls_ok && fluid_ok && count_ok && structure_ok && spec_.dr0 > 0.0) check_fluid_clear_of_walls();
+    if (walls_ok && fluid_ok && count_ok && structure_ok && spec_.dr0 > 0.0) {
+      check_fluid_clear_of_walls();
+      check_fluid_particles();
+      check_stacked_walls();
+    }
     check_probes(domain_ok);
     check_waves(domain_ok);
     check_damping_zone(domain_ok);
@@ -170,6 +209,9 @@ class Checker {
   void check_scalars() {
     need(spec_.dr0 > 0.0, "/dr0", "a number > 0 (m)", spec_.dr0);
     need(spec_.duration > 0.0, "/duration", "a number > 0 (s)", spec_.duration);
+    if (!(spec_.gravity.norm() <= kMaxGravity))
+      add("/gravity", "[gx, gy] (m/s^2) of magnitude at most " + fmt::format("{:g}", kMaxGravity) + " (Earth: 9.81)",
+          point(spec_.gravity));
     need(spec_.noise_window_start >= 0.0 && spec_.noise_window_start <= std::max(spec_.duration, 0.0),
          "/metrics/noise_window_start", "a number in [0, duration] (s)", spec_.noise_window_start);
     if (spec_.initial_wave_amplitude != 0.0)
@@ -183,7 +225,8 @@ class Checker {
     const SolverSpec& s = spec_.solver;
     need(s.h_over_dr0 >= 1.0 && s.h_over_dr0 <= 3.0, "/solver/h_over_dr0", "a number in [1, 3]", s.h_over_dr0);
     need(s.cfl > 0.0 && s.cfl <= 1.0, "/solver/cfl", "a number in (0, 1]", s.cfl);
-    need(s.rho0 > 0.0, "/solver/rho0", "a number > 0 (kg/m^3)", s.rho0);
+    need(s.rho0 >= kMinDensity && s.rho0 <= kMaxDensity, "/solver/rho0",
+         "a liquid's density in [1, 1e+05] (kg/m^3; water 1000)", s.rho0);
     need(s.nu_water >= 0.0, "/solver/nu_water", "a number >= 0 (m^2/s)", s.nu_water);
     need(s.dt_max > 0.0, "/solver/dt_max", "a number > 0 (s)", s.dt_max);
     need(s.verlet_euler_every >= 1, "/solver/verlet_euler_every", "an integer >= 1", s.verlet_euler_every);
@@ -209,7 +252,25 @@ class Checker {
       add("/solver/c0", "0 (automatic) or a number > 0 (m/s)", fmt::format("{}", c0));
       return;
     }
-    if (c0 == 0.0) return;
+    // Past this the time step (h / c0) is below a nanosecond for any dr0 a preset uses, and c0²
+    // in the Tait stiffness overflows long before 1e154: the run would not move.
+    if (c0 > kMaxSoundSpeed) {
+      add("/solver/c0",
+          "0 (automatic) or at most " + fmt::format("{:g}", kMaxSoundSpeed) +
+              " m/s (WCSPH takes about 10 times the fastest flow; water's real sound speed is 1500 m/s)",
+          fmt::format("{}", c0));
+      return;
+    }
+    if (c0 == 0.0) {
+      // The automatic c0 = 10 sqrt(2 g H) is 0 without gravity: the equation of state would
+      // give no pressure at all and the first step would blow up.
+      if (!(resolved_sound_speed(spec_) > 0.0))
+        add("/solver/c0",
+            "a sound speed > 0 (m/s): with gravity " + point(spec_.gravity) +
+                " the automatic one, 10 sqrt(2 |g| H), is 0",
+            "0 (automatic)");
+      return;
+    }
     Real height = fluid_height(spec_);
     Real speed = std::sqrt(2.0 * spec_.gravity.norm() * std::max(height, 0.0));
     if (c0 < 10.0 * speed)
@@ -368,6 +429,58 @@ class Checker {
   // The seawall must stand inside the domain, rise from the bed through the still water, and
   // be thick enough that the layers of its seaward face and of its landward drop do not cross
   // (a fluid particle in the basin would then lie inside the face's band).
+  // As the case builder lays them: a block that holds no particle would run as if it were not
+  // there, and two blocks over the same lattice points would give the water there double mass.
+  void check_fluid_particles() {
+    const std::vector<std::vector<Vec2>> blocks = fluid_points_by_block(spec_);
+    PointIndex earlier(spec_.dr0);
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+      const Block block = to_block(spec_.fluid[i], index_path("/fluid", i));
+      if (blocks[i].empty()) {
+        const Bounds b = bounds(block.outline);
+        add(block.path,
+            "a block holding at least one particle at dr0 = " + fmt::format("{}", spec_.dr0) +
+                " m (lattice points (i + 1/2) dr0 inside it, dr0/2 clear of every wall)",
+            "none (it spans " + fmt::format("{:.4g}", b.hi.x() - b.lo.x()) + " x " +
+                fmt::format("{:.4g}", b.hi.y() - b.lo.y()) + " m)");
+        continue;
+      }
+      for (const Vec2& x : blocks[i])
+        if (const std::optional<std::size_t> j = earlier.owner_near(x)) {
+          add(block.path,
+              "a block that does not overlap /fluid/" + std::to_string(*j) +
+                  " (particles closer than dr0/2 to another's double the water's mass there)",
+              "the particle " + point(x) + " on one of that block's");
+          break;
+        }
+      for (const Vec2& x : blocks[i]) earlier.add(x, i);
+    }
+  }
+
+  // A wall laid twice (or along another for more than its corner) stacks particle layers: the
+  // doubled wall is heavier and pushes the fluid off harder. Corners where two walls meet share
+  // at most layers² particles.
+  void check_stacked_walls() {
+    PointIndex earlier(spec_.dr0);
+    for (std::size_t w = 0; w < spec_.walls.size(); ++w) {
+      const WallSpec& wall = spec_.walls[w];
+      const int layers = wall.layers > 0 ? wall.layers : default_wall_layers(spec_);
+      const std::vector<Vec2> points = layer_wall(wall.points, layers, spec_.dr0);
+      std::map<std::size_t, std::size_t> shared;  // earlier wall → particles shared with it
+      for (const Vec2& x : points)
+        if (const std::optional<std::size_t> j = earlier.owner_near(x)) ++shared[*j];
+      for (const auto& [j, n] : shared)
+        if (n > static_cast<std::size_t>(2 * layers * layers)) {
+          add(index_path("/walls", w) + "/points",
+              "a wall that does not lie along /walls/" + std::to_string(j) +
+                  " (its particle layers would stack on that wall's)",
+              std::to_string(n) + " of its " + std::to_string(points.size()) + " particles within dr0/2 of that wall's");
+          break;
+        }
+      for (const Vec2& x : points) earlier.add(x, w);
+    }
+  }
+
   bool check_structure(bool domain_ok) {
     if (!spec_.structure) return true;
     const StructureSpec& s = *spec_.structure;

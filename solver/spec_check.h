@@ -1,6 +1,7 @@
 #pragma once
 // Checks a CaseSpec before anything is built from it: value ranges, geometry (fluid inside the
-// domain and clear of the walls, probes inside the domain), the sound speed against the
+// domain and clear of the walls, every block holding particles and none overlapping another, no
+// wall laid over another, probes inside the domain), the sound speed against the
 // expected flow speed, the surface-viscosity options, and whether the particle count fits.
 // Problems name the preset key by JSON pointer, so app/ can report them against the file; this
 // file knows nothing of JSON.
@@ -21,6 +22,13 @@ struct SpecProblem {
 inline constexpr double kMaxParticles = 5.0e6;
 /// Rough memory per particle (SoA fields, neighbour grid, scheme scratch, snapshot copies).
 inline constexpr double kBytesPerParticle = 400.0;
+
+/// Largest sound speed accepted (m/s); 0 is automatic.
+inline constexpr double kMaxSoundSpeed = 1.0e5;
+/// Densities accepted for rho0 (kg/m^3): anything outside is a typo, not a liquid.
+inline constexpr double kMinDensity = 1.0, kMaxDensity = 1.0e5;
+/// Largest |gravity| accepted (m/s^2): a hundred Earths covers any centrifuge.
+inline constexpr double kMaxGravity = 1.0e3;
 
 /// Particles the case will hold: fluid area / dr0² plus wall length × layers / dr0
 /// (layers 0 counts as ceil(2·h/dr0), enough to fill the support). 0 when dr0 <= 0.

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "app/preset/preset_loader.h"
 #include "solver/spec_check.h"
 
@@ -169,6 +171,64 @@ TEST(SpecCheck, HandMadeSpecNeedsNoJson) {
   EXPECT_EQ(found[0].path, "/duration");
   EXPECT_EQ(found[0].expected, "a number > 0 (s)");
   EXPECT_EQ(found[0].found, "-1");
+}
+
+TEST(PresetCheck, FluidBlocksThatHoldNothingOrOverlapAreRefused) {
+  const json base = {{"box", {{"min", {0, 0}}, {"max", {0.2, 0.3}}}}};
+  auto with = [&](const json& second) { return problems({{"fluid", json::array({base, second})}}); };
+  // Smaller than one cell; thinner than a cell; cut away by the initial wave's trough is not
+  // tried here. Each names its block.
+  const std::string empty = "cases/x.json: /fluid/1/box: expected a block holding at least one particle at dr0 = "
+                            "0.01 m (lattice points (i + 1/2) dr0 inside it, dr0/2 clear of every wall), found none ";
+  EXPECT_EQ(with({{"box", {{"min", {0.3, 0.2}}, {"max", {0.304, 0.204}}}}}), empty + "(it spans 0.004 x 0.004 m)\n");
+  EXPECT_EQ(with({{"box", {{"min", {0.3, 0.0}}, {"max", {0.5, 0.008}}}}}), empty + "(it spans 0.2 x 0.008 m)\n");
+  EXPECT_EQ(with({{"polygon", {{0.3, 0.1}, {0.5, 0.1}, {0.5, 0.104}}}}),
+            "cases/x.json: /fluid/1/polygon: expected a block holding at least one particle at dr0 = 0.01 m (lattice "
+            "points (i + 1/2) dr0 inside it, dr0/2 clear of every wall), found none (it spans 0.2 x 0.004 m)\n");
+  // On the same lattice points, shifted by less than dr0/2, a polygon over a box.
+  const std::string overlap = "cases/x.json: /fluid/1/box: expected a block that does not overlap /fluid/0 "
+                              "(particles closer than dr0/2 to another's double the water's mass there), found the "
+                              "particle ";
+  EXPECT_EQ(with({{"box", {{"min", {0.1, 0}}, {"max", {0.3, 0.2}}}}}).rfind(overlap, 0), 0u);
+  EXPECT_EQ(with({{"box", {{"min", {0.192, 0.1}}, {"max", {0.3, 0.2}}}}}).rfind(overlap, 0), 0u);
+  EXPECT_EQ(with({{"polygon", {{0.15, 0.0}, {0.3, 0.0}, {0.3, 0.2}}}}).find("/fluid/1/polygon: expected a block that "
+                                                                           "does not overlap /fluid/0"),
+            14u);
+  // Side by side, sharing an edge, is fine.
+  EXPECT_EQ(with({{"box", {{"min", {0.2, 0}}, {"max", {0.3, 0.2}}}}}), "");
+}
+
+TEST(PresetCheck, AWallLaidOverAnotherIsRefusedButWallsMeetingAtACornerAreNot) {
+  const json tank = {{"points", {{0, 0.4}, {0, 0}, {0.6, 0}, {0.6, 0.4}}}};
+  EXPECT_EQ(problems({{"walls", json::array({tank, tank})}}),
+            "cases/x.json: /walls/1/points: expected a wall that does not lie along /walls/0 (its particle layers "
+            "would stack on that wall's), found 438 of its 438 particles within dr0/2 of that wall's\n");
+  // Along part of the bed only.
+  EXPECT_NE(problems({{"walls", json::array({tank, {{"points", {{0.1, 0}, {0.5, 0}}}}})}}).find("/walls/1/points"),
+            std::string::npos);
+  // The same tank as three walls meeting at its corners.
+  EXPECT_EQ(problems({{"walls", json::array({{{"points", {{0, 0.4}, {0, 0}}}},
+                                             {{"points", {{0, 0}, {0.6, 0}}}},
+                                             {{"points", {{0.6, 0}, {0.6, 0.4}}}}})}}),
+            "");
+}
+
+TEST(PresetCheck, InputThatWouldBlowUpAtTheFirstStepIsRefused) {
+  // No gravity and the automatic sound speed: c0 = 0, no pressure at all.
+  EXPECT_EQ(problems({{"gravity", {0, 0}}}),
+            "cases/x.json: /solver/c0: expected a sound speed > 0 (m/s): with gravity [0, 0] the automatic one, 10 "
+            "sqrt(2 |g| H), is 0, found 0 (automatic)\n");
+  EXPECT_TRUE(load_patched({{"gravity", {0, 0}}, {"solver", {{"c0", 20}}}}).ok());
+  EXPECT_EQ(problems({{"solver", {{"c0", 1e200}}}}),
+            "cases/x.json: /solver/c0: expected 0 (automatic) or at most 100000 m/s (WCSPH takes about 10 times the "
+            "fastest flow; water's real sound speed is 1500 m/s), found 1e+200\n");
+  for (double rho0 : {1e-9, 0.5, 1e7, 1e300})
+    EXPECT_EQ(problems({{"solver", {{"rho0", rho0}}}}),
+              "cases/x.json: /solver/rho0: expected a liquid's density in [1, 1e+05] (kg/m^3; water 1000), found " +
+                  fmt::format("{}", rho0) + "\n");
+  EXPECT_EQ(problems({{"gravity", {0, -1e300}}}),
+            "cases/x.json: /gravity: expected [gx, gy] (m/s^2) of magnitude at most 1000 (Earth: 9.81), found [0, "
+            "-1e+300]\n");
 }
 
 }  // namespace
