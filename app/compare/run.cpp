@@ -210,9 +210,9 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
   bool render_failed = false;
   std::atomic<bool> render_closed{false};
   std::string stop_message;
-  for (long step = 0;; ++step) {
-    const double instant = static_cast<double>(step) * interval;
-    if (instant > base.spec.duration + 1e-12) break;
+  const long instants = output_instant_count(interval, base.spec.duration);
+  for (long step = 0; step < instants; ++step) {
+    const double instant = output_instant(step, interval, base.spec.duration);
     std::vector<char> ok(n, 0);
     workers.run(n, [&](std::size_t k) { ok[k] = members[k]->advance_to(instant, &interrupt_flag()); });
     if (std::find(ok.begin(), ok.end(), 0) != ok.end()) {

@@ -138,7 +138,7 @@ void GuiSolver::restart(Members& m, GuiRestart& r) {
 // Steps every member to the next output instant. False when a command interrupted it (the
 // steps taken are kept: the next call carries on) or a member failed.
 bool GuiSolver::advance(Members& m) {
-  const double instant = static_cast<double>(m.next) * m.interval;
+  const double instant = output_instant(m.next, m.interval, m.duration);
   const auto start = Clock::now();
   bool reached = true;
   for (std::size_t k = 0; k < m.sims.size() && reached; ++k) {
@@ -242,7 +242,7 @@ void GuiSolver::run() {
       m.step_once = false;
       set_phase(GuiRunPhase::Paused);
     }
-    if (static_cast<double>(m.next) * m.interval > m.duration + 1e-12) {
+    if (m.next >= output_instant_count(m.interval, m.duration)) {
       m.finished = true;
       set_phase(GuiRunPhase::Finished);
     }

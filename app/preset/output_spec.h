@@ -1,5 +1,6 @@
 #pragma once
 // The preset's `output` block: what a run writes.
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -20,5 +21,20 @@ struct OutputSpec {
   // Simulated seconds between output instants.
   double interval() const { return playback / fps; }
 };
+
+// The output instants of a run: 0, interval, 2·interval, … up to the duration, and the duration
+// itself when it is not one of them, so that a run always reaches the duration it was asked for
+// (0.1 s at 1/12.5 s intervals ends at 0.1 s, not 0.08 s).
+inline long regular_output_instants(double interval, double duration) {
+  constexpr double kTolerance = 1e-12;  // s: k·interval rounding past the duration still counts
+  return static_cast<long>(std::floor((duration + kTolerance) / interval)) + 1;
+}
+inline long output_instant_count(double interval, double duration) {
+  const long regular = regular_output_instants(interval, duration);
+  return regular + (static_cast<double>(regular - 1) * interval < duration - 1e-12 ? 1 : 0);
+}
+inline double output_instant(long k, double interval, double duration) {
+  return k < regular_output_instants(interval, duration) ? static_cast<double>(k) * interval : duration;
+}
 
 }  // namespace overtop::app

@@ -168,9 +168,9 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
 
   Progress progress(spec.duration, !options.quiet);
   const double interval = out.interval();
-  for (long k = 0;; ++k) {
-    const double instant = static_cast<double>(k) * interval;
-    if (instant > spec.duration + 1e-12) break;
+  const long instants = output_instant_count(interval, spec.duration);
+  for (long k = 0; k < instants; ++k) {
+    const double instant = output_instant(k, interval, spec.duration);
     if (!run.advance_to(instant, &interrupt_flag())) break;
     std::vector<solver::ProbeReading> readings = run.record();
     if (renderer) {

@@ -157,3 +157,23 @@ TEST(RunE2E, BadPresetExitsTwoWithTheProblem) {
   EXPECT_FALSE(fs::exists(dir / "out"));
   EXPECT_EQ(run_overtop({"check", kSource + "/cases/dam_break.json"}, dir, &out), 0) << out;
 }
+
+TEST(RunE2E, ARunReachesItsDurationWhenItIsNotAnOutputInstant) {
+  // 0.031 s at 1/300 s intervals: instants 0 … 0.03 and then 0.031 itself, not a stop at 0.03.
+  // The same for 0.0301 (just past an instant) and 0.002 (shorter than one interval).
+  const fs::path dir = fresh_dir("e2e_duration");
+  for (const auto& [duration, rows] : {std::pair{"0.031", 11u}, std::pair{"0.0301", 11u}, std::pair{"0.002", 2u}}) {
+    std::string out;
+    const std::string folder = std::string("d") + duration;
+    ASSERT_EQ(run_overtop(tiny_dam_break({"--out", folder, "--set", std::string("duration=") + duration, "--set",
+                                          "output.video=false"}),
+                          dir, &out),
+              0)
+        << out;
+    const Table diag = read_csv(dir / folder / "diagnostics.csv");
+    EXPECT_EQ(diag.rows(), rows) << duration;
+    EXPECT_GE(diag["t [s]"].back(), std::stod(duration)) << duration;
+    EXPECT_GE(read_json(dir / folder / "summary.json")["sim_time_s"].get<double>(), std::stod(duration));
+    EXPECT_EQ(read_json(dir / folder / "summary.json")["status"], "completed");
+  }
+}
