@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "app/compare/charts.h"
+#include "app/io/atomic_file.h"
 #include "app/compare/report.h"
 #include "app/run/interrupt.h"
 #include "app/run/progress.h"
@@ -119,11 +120,7 @@ class MemberWorkers {
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
+void write_text(const fs::path& path, const std::string& text) { write_file_atomically(path, text); }
 
 nlohmann::json read_json_file(const fs::path& path) {
   std::ifstream f(path);
@@ -230,8 +227,16 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
         }
       break;
     }
+    std::atomic<bool> write_failed{false};
     workers.run(n, [&](std::size_t k) {
-      std::vector<solver::ProbeReading> readings = members[k]->record();
+      std::vector<solver::ProbeReading> readings;
+      try {
+        readings = members[k]->record();
+      } catch (const std::exception& e) {  // a failed CSV write (full disk …): that member fails, with why
+        members[k]->stop(RunStatus::Failed, e.what());
+        write_failed = true;
+        return;
+      }
       if (!renderer) return;
       std::unique_ptr<solver::Snapshot> snapshot = queues[k]->acquire();
       if (!snapshot) {  // the render thread failed: join() below says why
@@ -242,6 +247,11 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
       snapshot->probes = std::move(readings);
       queues[k]->push(std::move(snapshot));
     });
+    if (write_failed) {
+      for (auto& m : members)
+        if (m->status() == RunStatus::Completed) m->stop(RunStatus::Interrupted, "stopped with the compare: a member's write failed");
+      break;
+    }
     if (render_closed) break;
     double t_min = members[0]->simulation().state().time;
     std::size_t particles = 0;

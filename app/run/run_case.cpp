@@ -5,6 +5,7 @@
 #include <iostream>
 #include <memory>
 
+#include "app/io/atomic_file.h"
 #include "app/run/interrupt.h"
 #include "app/report/overtopping_report.h"
 #include "app/run/progress.h"
@@ -56,11 +57,7 @@ render::OverlayInfo overlay_info(const Preset& preset, const std::string& label)
 
 namespace {
 
-void write_json(const fs::path& path, const nlohmann::json& j) {
-  std::ofstream f(path);
-  f << j.dump(2) << '\n';
-  if (!f) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
+void write_json(const fs::path& path, const nlohmann::json& j) { write_file_atomically(path, j.dump(2) + "\n"); }
 
 using Clock = std::chrono::steady_clock;
 
@@ -140,9 +137,7 @@ void CaseRun::write_summary(int frames, double wall) const {
     }
     metrics["mean_q_m3_per_s_per_m"] = overtopping.front().mean_q;
     metrics["volume_per_wave_m3_per_m"] = overtopping.front().volume_per_wave;
-    std::ofstream md(folder_ / "overtopping.md");
-    md << overtopping_markdown(overtopping, spec.name);
-    if (!md) throw std::runtime_error("cannot write '" + (folder_ / "overtopping.md").string() + "'");
+    write_file_atomically(folder_ / "overtopping.md", overtopping_markdown(overtopping, spec.name));
   }
   summary["metrics"] = metrics;
   write_json(folder_ / "summary.json", summary);
@@ -172,7 +167,13 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   for (long k = 0; k < instants; ++k) {
     const double instant = output_instant(k, interval, spec.duration);
     if (!run.advance_to(instant, &interrupt_flag())) break;
-    std::vector<solver::ProbeReading> readings = run.record();
+    std::vector<solver::ProbeReading> readings;
+    try {
+      readings = run.record();
+    } catch (const std::exception& e) {  // a failed CSV write (full disk …): stop, say where and why
+      run.stop(RunStatus::Failed, e.what());
+      break;
+    }
     if (renderer) {
       std::unique_ptr<solver::Snapshot> snapshot = queue.acquire();
       if (!snapshot) break;  // the render thread failed: join() below says why

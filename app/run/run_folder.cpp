@@ -1,7 +1,9 @@
 #include "app/run/run_folder.h"
 
 #include <fstream>
+#include <iterator>
 #include <system_error>
+#include <vector>
 
 namespace overtop::app {
 namespace {
@@ -35,6 +37,53 @@ void create_parents(const fs::path& folder) {
   }
 }
 
+// The files a run or a compare writes, by name: what --overwrite clears of a previous run so that
+// its frames, a probe it had and this run has not, or its member folders are not taken for this
+// run's. Only in a folder an earlier run marked with resolved.json (a run) or report.json (a
+// compare), and only these names: anything else the user keeps there stays.
+bool is_run_output(const fs::path& relative) {
+  const std::string first = relative.begin()->string();
+  const std::string ext = relative.extension().string();
+  const auto depth = std::distance(relative.begin(), relative.end());
+  if (depth == 1)
+    for (const char* name : {"resolved.json", "summary.json", "diagnostics.csv", "overtopping.md", "video.mp4",
+                             "particles.pvd", "compare.mp4", "report.md", "report.json"})
+      if (first == name) return true;
+  if (depth != 2) return false;
+  const std::string file = relative.filename().string();
+  return (first == "frames" && file.rfind("frame_", 0) == 0 && ext == ".png") ||
+         (first == "probes" && ext == ".csv") || (first == "vtk" && ext == ".vtp") ||
+         (first == "charts" && ext == ".png");
+}
+
+void clear_previous_run(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::exists(folder / "resolved.json", ec) && !fs::exists(folder / "report.json", ec)) return;
+  std::vector<fs::path> doomed;
+  for (auto it = fs::recursive_directory_iterator(folder, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (it.depth() > 1) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    if (it->is_regular_file(ec) && is_run_output(fs::relative(it->path(), folder, ec))) doomed.push_back(it->path());
+  }
+  if (ec) refuse(folder, "cannot be read to clear the previous run (" + ec.message() + ")");
+  for (const fs::path& p : doomed)
+    if (!fs::remove(p, ec) && ec) refuse(folder, "cannot remove the previous run's " + p.string() + " (" + ec.message() + ")");
+  for (const char* sub : {"frames", "probes", "vtk", "charts"})
+    if (fs::is_directory(folder / sub, ec) && fs::is_empty(folder / sub, ec)) fs::remove(folder / sub, ec);
+  // A compare's members are run folders of their own.
+  if (fs::is_directory(folder / "runs", ec)) {
+    for (const auto& member : fs::directory_iterator(folder / "runs", ec))
+      if (member.is_directory(ec)) {
+        clear_previous_run(member.path());
+        if (fs::is_empty(member.path(), ec)) fs::remove(member.path(), ec);
+      }
+    if (fs::is_empty(folder / "runs", ec)) fs::remove(folder / "runs", ec);
+  }
+}
+
 fs::path prepare_explicit(const fs::path& folder, bool overwrite) {
   std::error_code ec;
   if (fs::exists(folder, ec)) {
@@ -42,6 +91,7 @@ fs::path prepare_explicit(const fs::path& folder, bool overwrite) {
     const bool empty = fs::is_empty(folder, ec);
     if (ec) refuse(folder, "cannot be read (" + ec.message() + ")");
     if (!empty && !overwrite) refuse(folder, "exists and is not empty (give --overwrite to write into it)");
+    if (!empty) clear_previous_run(folder);
   } else {
     create_parents(folder);
     fs::create_directory(folder, ec);

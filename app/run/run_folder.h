@@ -20,8 +20,11 @@ class RunFolderError : public std::runtime_error {
 /// - Without `explicit_out`: `base/name`, or `base/name-2`, `base/name-3`, … when that exists
 ///   (claimed atomically, so two runs started together get different folders).
 /// - With `explicit_out`: that folder, created if missing. If it exists and is not empty it is
-///   refused unless `overwrite`; with `overwrite` nothing in it is deleted (an --out pointed at
-///   the wrong place must not cost the user their files), the run's files replace their namesakes.
+///   refused unless `overwrite`. With `overwrite`, a previous run there (a folder with
+///   resolved.json, or a compare's with report.json) loses the files a run writes — its frames,
+///   probe CSVs, VTK files, video, charts, member folders — so none is taken for this run's;
+///   anything else in the folder is kept (an --out pointed at the wrong place must not cost the
+///   user their files).
 /// Either way a probe file is written and removed, so that an unwritable place is refused now.
 std::filesystem::path prepare_run_folder(const std::filesystem::path& base, const std::string& name,
                                          const std::optional<std::filesystem::path>& explicit_out,

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace overtop::app {
 namespace {
@@ -77,6 +78,37 @@ TEST(RunFolder, OverwriteWritesIntoItAndDeletesNothing) {
   touch(out / "notes.txt");
   EXPECT_EQ(prepare_run_folder("out", "dam_break", out, true), out);
   EXPECT_TRUE(fs::exists(out / "notes.txt"));
+}
+
+TEST(RunFolder, OverwriteClearsAPreviousRunsOwnFilesAndKeepsTheRest) {
+  const fs::path out = scratch() / "run";
+  for (const char* sub : {"frames", "probes", "vtk", "notes", "runs/sv-off/probes", "runs/sv-off/frames", "charts"})
+    fs::create_directories(out / sub);
+  const std::vector<std::string> previous{
+      "resolved.json",        "summary.json",          "diagnostics.csv",    "video.mp4",
+      "particles.pvd",        "overtopping.md",        "frames/frame_000000.png", "frames/frame_000001.png",
+      "probes/old_gauge.csv", "vtk/particles_0000.vtp", "report.json",         "report.md",
+      "compare.mp4",          "charts/detached.png",   "runs/sv-off/resolved.json", "runs/sv-off/probes/g.csv",
+      "runs/sv-off/frames/frame_000000.png"};
+  const std::vector<std::string> users{"notes.txt", "notes/plan.csv", "frames/logo.png", "probes/README",
+                                       "runs/sv-off/my.txt"};
+  for (const std::string& f : previous) touch(out / f);
+  for (const std::string& f : users) touch(out / f);
+  EXPECT_EQ(prepare_run_folder("out", "dam_break", out, true), out);
+  for (const std::string& f : previous) EXPECT_FALSE(fs::exists(out / f)) << f;
+  for (const std::string& f : users) EXPECT_TRUE(fs::exists(out / f)) << f;
+  EXPECT_FALSE(fs::exists(out / "vtk"));     // emptied folders go too
+  EXPECT_FALSE(fs::exists(out / "charts"));
+  EXPECT_TRUE(fs::exists(out / "frames"));   // still holds the user's logo
+
+  // Without the mark of a run (resolved.json or report.json) nothing is taken for one.
+  const fs::path plain = scratch() / "plain";
+  fs::create_directories(plain / "probes");
+  touch(plain / "probes" / "g.csv");
+  touch(plain / "video.mp4");
+  EXPECT_EQ(prepare_run_folder("out", "dam_break", plain, true), plain);
+  EXPECT_TRUE(fs::exists(plain / "probes" / "g.csv"));
+  EXPECT_TRUE(fs::exists(plain / "video.mp4"));
 }
 
 TEST(RunFolder, ExplicitOutThatIsAFileIsRefused) {
