@@ -1,5 +1,6 @@
 // The built binary on tiny runs of the shipped presets, from a temporary folder.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <thread>
@@ -176,4 +177,42 @@ TEST(RunE2E, ARunReachesItsDurationWhenItIsNotAnOutputInstant) {
     EXPECT_GE(read_json(dir / folder / "summary.json")["sim_time_s"].get<double>(), std::stod(duration));
     EXPECT_EQ(read_json(dir / folder / "summary.json")["status"], "completed");
   }
+}
+
+// Under a file-size limit (EFBIG, as a quota or a full disk would fail it) diagnostics.csv stops
+// growing mid-run: the run stops with exit 1 naming the file and the reason, its rows up to then
+// stay complete, and summary.json says failed and why.
+TEST(RunE2E, AFailedWriteStopsTheRunWithThePathAndReasonAndKeepsTheRowsBefore) {
+  const fs::path dir = fresh_dir("e2e_write_failure");
+  const fs::path log = dir / "overtop.log";
+  std::vector<std::string> args = tiny_dam_break({"--out", "run", "--set", "duration=0.2", "--set", "output.video=false"});
+  const pid_t pid = fork();
+  if (pid == 0) {
+    signal(SIGXFSZ, SIG_IGN);  // the write fails with EFBIG instead of the kernel killing the run
+    const rlimit limit{4000, 4000};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    if (chdir(dir.c_str()) != 0) _exit(127);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, 1);
+    dup2(fd, 2);
+    std::vector<char*> argv;
+    std::string exe = OVERTOP_BINARY;
+    argv.push_back(exe.data());
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  EXPECT_EQ(wait_exit(Child{pid, log}), 1) << read_text(log);
+  const std::string out = read_text(log);
+  const std::string diag = (dir / "run" / "diagnostics.csv").string();
+  EXPECT_NE(out.find("cannot write '" + fs::path("run/diagnostics.csv").string() + "': File too large"), std::string::npos)
+      << out;
+  const auto summary = read_json(dir / "run" / "summary.json");
+  EXPECT_EQ(summary["status"], "failed");
+  EXPECT_NE(summary["message"].get<std::string>().find("diagnostics.csv': File too large"), std::string::npos);
+  const Table d = read_csv(diag);  // strict: a half-written last row would be refused
+  EXPECT_GE(d.rows(), 20u);
+  EXPECT_LT(d.rows(), 61u);
+  EXPECT_NO_THROW(read_json(dir / "run" / "resolved.json"));
 }
