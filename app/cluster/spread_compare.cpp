@@ -13,6 +13,7 @@
 #include "app/cluster/member_dispatch.h"
 #include "app/compare/outputs.h"
 #include "app/compare/video_grid.h"
+#include "app/io/atomic_file.h"
 #include "app/run/interrupt.h"
 #include "app/run/run_folder.h"
 
@@ -54,7 +55,11 @@ Preset member_preset(const ComparePlan& plan, const CompareMember& m, const std:
 // A member that threw before writing its summary still gets one, so the report says why.
 void write_failure_summary(const fs::path& folder, const std::string& message) {
   if (fs::exists(folder / "summary.json")) return;
-  std::ofstream(folder / "summary.json") << nlohmann::json{{"status", "failed"}, {"message", message}}.dump(2) << "\n";
+  try {
+    write_file_atomically(folder / "summary.json",
+                          nlohmann::json{{"status", "failed"}, {"message", message}}.dump(2) + "\n");
+  } catch (const std::exception&) {  // the folder is unwritable: the report says "not run" then
+  }
 }
 
 RunStatus status_of(const fs::path& folder) {

@@ -5,6 +5,7 @@
 
 #include "app/compare/charts.h"
 #include "app/compare/report.h"
+#include "app/io/atomic_file.h"
 #include "render/frame.h"
 #include "render/frame_renderer.h"
 #include "render/png_writer.h"
@@ -14,11 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
+void write_text(const fs::path& path, const std::string& text) { write_file_atomically(path, text); }
 
 nlohmann::json read_json_file(const fs::path& path) {
   std::ifstream f(path);

@@ -172,9 +172,9 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
   bool render_failed = false;
   std::atomic<bool> render_closed{false};
   std::string stop_message;
-  for (long step = 0;; ++step) {
-    const double instant = static_cast<double>(step) * interval;
-    if (instant > base.spec.duration + 1e-12) break;
+  const long instants = output_instant_count(interval, base.spec.duration);
+  for (long step = 0; step < instants; ++step) {
+    const double instant = output_instant(step, interval, base.spec.duration);
     std::vector<char> ok(n, 0);
     workers.run(n, [&](std::size_t k) { ok[k] = members[k]->advance_to(instant, &interrupt_flag()); });
     if (std::find(ok.begin(), ok.end(), 0) != ok.end()) {
@@ -192,8 +192,16 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
         }
       break;
     }
+    std::atomic<bool> write_failed{false};
     workers.run(n, [&](std::size_t k) {
-      std::vector<solver::ProbeReading> readings = members[k]->record();
+      std::vector<solver::ProbeReading> readings;
+      try {
+        readings = members[k]->record();
+      } catch (const std::exception& e) {  // a failed CSV write (full disk …): that member fails, with why
+        members[k]->stop(RunStatus::Failed, e.what());
+        write_failed = true;
+        return;
+      }
       if (!renderer) return;
       std::unique_ptr<solver::Snapshot> snapshot = queues[k]->acquire();
       if (!snapshot) {  // the render thread failed: join() below says why
@@ -204,6 +212,11 @@ CompareOutcome run_compare(const ComparePlan& plan, const CompareOptions& option
       snapshot->probes = std::move(readings);
       queues[k]->push(std::move(snapshot));
     });
+    if (write_failed) {
+      for (auto& m : members)
+        if (m->status() == RunStatus::Completed) m->stop(RunStatus::Interrupted, "stopped with the compare: a member's write failed");
+      break;
+    }
     if (render_closed) break;
     double t_min = members[0]->simulation().state().time;
     std::size_t particles = 0;
