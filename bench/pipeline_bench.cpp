@@ -27,7 +27,7 @@ void BM_DrawAndEncode720p(benchmark::State& state) {
   overtop::render::RenderSpec spec;
   spec.field = overtop::solver::Field::Pressure;
   spec.range = overtop::render::default_range(spec.field, {1000.0, 9.81, 2.0, 0.0, 1e-6, 0.01});
-  overtop::render::OverlayInfo info{"dam_break_1m", "WCSPH", false, ""};
+  overtop::render::OverlayInfo info{"dam_break_1m", "WCSPH", false, "", "", ""};
   overtop::render::FrameRenderer renderer(spec.width, spec.height);
   const auto path = std::filesystem::temp_directory_path() / "overtop_bench.mp4";
   overtop::render::VideoEncoder encoder(path.string(), spec.width, spec.height, 30.0);

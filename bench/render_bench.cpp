@@ -52,7 +52,7 @@ void BM_DrawFrame(benchmark::State& state) {
   scales.height = 0.6;
   scales.dr0 = snapshot.dr0;
   spec.range = overtop::render::default_range(Field::Pressure, scales);
-  const overtop::render::OverlayInfo info{"dam break", "WCSPH", true, ""};
+  const overtop::render::OverlayInfo info{"dam break", "WCSPH", true, "", "", ""};
   overtop::render::FrameRenderer renderer(spec.width, spec.height);
   overtop::render::Frame frame;
   renderer.draw(snapshot, spec, info, frame);  // warm-up: font atlas, texture allocation

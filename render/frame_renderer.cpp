@@ -12,11 +12,14 @@
 #include <string>
 
 #include "render/colormap.h"
+#include "render/fluid_field.h"
+#include "render/fluid_layer.h"
 #include "render/frame_texture.h"
 #include "render/gl_context.h"
 #include "render/imgui_layer.h"
 #include "render/overlay.h"
 #include "render/particle_layer.h"
+#include "render/probe_readout.h"
 #include "render/raster.h"
 #include "render/view_transform.h"
 #include "render/wall_layer.h"
@@ -46,10 +49,22 @@ void check_size(int width, int height) {
 
 std::string sv_text(bool on) { return on ? "surface viscosity on" : "surface viscosity off"; }
 
-std::vector<std::string> probe_items(const solver::Snapshot& s) {
-  std::vector<std::string> items;
-  for (const auto& p : s.probes) items.push_back(probe_text(p));
-  return items;
+std::vector<std::string> probe_items(const solver::Snapshot& s) { return probe_readouts(s.probes); }
+
+bool has_paddle(const solver::Snapshot& s) {
+  return std::find(s.kind.begin(), s.kind.end(), solver::ParticleKind::Paddle) != s.kind.end();
+}
+
+// What the colours that are not the colour map's mean.
+std::vector<LegendEntry> legend_for(const solver::Snapshot& s, const RenderSpec& spec) {
+  std::vector<LegendEntry> legend{{"wall", kWallColour, false}};
+  if (has_paddle(s)) legend.push_back({"paddle", kPaddleColour, false});
+  if (spec.style == DrawStyle::Fluid) {
+    const Rgba8 mid = colormap_lut(spec.colormap).at(0.5f);
+    auto shade = [](std::uint8_t c) { return static_cast<std::uint8_t>(c * kSurfaceLineShade); };
+    legend.push_back({"free surface", {shade(mid.r), shade(mid.g), shade(mid.b), 255}, true});
+  }
+  return legend;
 }
 
 // What the view fits: the domain, grown to hold every wall particle (the solver puts wall
@@ -72,10 +87,21 @@ Bounds view_bounds(const solver::Snapshot& s) {
   return b;
 }
 
-ViewTransform fit_view(const solver::Snapshot& s, const Viewport& area) {
+// The camera: the spec's region, or the whole domain and its walls.
+ViewTransform fit_view(const solver::Snapshot& s, const RenderSpec& spec, const Viewport& area) {
+  if (spec.view) return ViewTransform(spec.view->min, spec.view->max, area);
   const Bounds b = view_bounds(s);
   return ViewTransform(b.min, b.max, area);
 }
+
+Viewport intersect(const Viewport& a, const Viewport& b) {
+  const float x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+  const float x1 = std::min(a.x + a.width, b.x + b.width), y1 = std::min(a.y + a.height, b.y + b.height);
+  return {x0, y0, std::max(0.0f, x1 - x0), std::max(0.0f, y1 - y0)};
+}
+
+// The free-surface line: 1.5 px at 720p, thicker with the text on larger frames.
+float surface_line_px(int height) { return std::max(1.5f, 0.08f * overlay_font_px(height)); }
 
 // Margin around the body when the overlay is off.
 float bare_margin(int height) { return std::round(overlay_font_px(height) * 0.5f); }
@@ -89,19 +115,29 @@ struct FrameRenderer::Impl {
   Frame canvas;
   ParticleLayer particles;
   WallLayer walls;
+  std::vector<FluidField> fluid_fields;  // one per viewport, reused
+  FluidLayer fluid;
   // The GUI's: its own texture (the window is another size than the scene, and a texture of a
   // new size is reallocated) and ImGui context; last, so they go before the GL context.
   std::unique_ptr<FrameTexture> window_texture;
   Frame window_canvas;
   std::unique_ptr<ImguiLayer> panels;
 
-  Impl(int width, int height) : gl(width, height), texture(), imgui() {}
+  Impl(int width, int height) : gl(width, height), texture(), imgui(), fluid() {}
 
-  void draw_snapshot(const solver::Snapshot& s, const RenderSpec& spec, const Viewport& area) {
-    const ViewTransform view = fit_view(s, area);
-    fill_rect(canvas, view.domain_rect(), kDomainBackground);
-    walls.draw_particles(s, view, canvas);
-    particles.draw(s, spec.field, colormap_lut(spec.colormap), spec.range, view, canvas);
+  // The CPU part of a viewport: background and walls into the canvas, and either the particles
+  // too or, in the fluid style, the water splatted into `field` for the GPU pass.
+  void draw_snapshot(const solver::Snapshot& s, const RenderSpec& spec, const ViewTransform& view,
+                     FluidField& field) {
+    fill_rect(canvas, intersect(view.to_pixel_rect(s.domain_min, s.domain_max), view.area()), kDomainBackground);
+    const bool fluid_style = spec.style == DrawStyle::Fluid;
+    walls.draw_particles(s, view, canvas, fluid_style);
+    if (fluid_style) {
+      particles.draw_invalid(s, spec.field, spec.range, view, canvas);
+      field.splat(s, spec.field, spec.range, view);
+    } else {
+      particles.draw(s, spec.field, colormap_lut(spec.colormap), spec.range, view, canvas);
+    }
     walls.draw_outlines(s, view, canvas);
   }
 };
@@ -143,11 +179,15 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
     list = m.imgui.begin_frame(w, h, Overlay::font_sizes(h));
     OverlayText text;
     const OverlayInfo& first = infos.front();
-    text.title = {first.case_name, first.scheme};
-    if (single) text.title.push_back(first.label.empty() ? sv_text(first.surface_viscosity) : first.label);
+    if (!first.title.empty()) text.title = {first.title};
+    else text.title = {first.case_name, first.scheme};
+    if (single && first.title.empty())
+      text.title.push_back(first.label.empty() ? sv_text(first.surface_viscosity) : first.label);
     text.time = time_text(snapshots.front()->time);
     if (single) text.probes = probe_items(*snapshots.front());
     text.colour_bar_title = field_label(spec.field);
+    text.legend = legend_for(*snapshots.front(), spec);
+    text.caption = first.caption;
     overlay = std::make_unique<Overlay>(m.imgui, w, h, text);
     body = overlay->body();
   } else {
@@ -192,26 +232,34 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
   auto min_scale = [&](const std::vector<Viewport>& cs) {
     float s = 1e30f;
     for (std::size_t k = 0; k < n; ++k)
-      s = std::min(s, fit_view(*snapshots[k], domain_area(k, cs[k])).scale());
+      s = std::min(s, fit_view(*snapshots[k], spec, domain_area(k, cs[k])).scale());
     return s;
   };
   const std::vector<Viewport> row = cells(true), column = cells(false);
   const std::vector<Viewport>& chosen = n == 1 || min_scale(row) >= min_scale(column) ? row : column;
 
-  for (std::size_t k = 0; k < n; ++k) m.draw_snapshot(*snapshots[k], spec, domain_area(k, chosen[k]));
+  std::vector<ViewTransform> views;
+  for (std::size_t k = 0; k < n; ++k) views.push_back(fit_view(*snapshots[k], spec, domain_area(k, chosen[k])));
+  m.fluid_fields.resize(std::max(m.fluid_fields.size(), n));
+  for (std::size_t k = 0; k < n; ++k) m.draw_snapshot(*snapshots[k], spec, views[k], m.fluid_fields[k]);
   m.texture.draw(m.canvas);
+  if (spec.style == DrawStyle::Fluid)
+    for (std::size_t k = 0; k < n; ++k)
+      m.fluid.draw(m.fluid_fields[k], colormap_lut(spec.colormap), w, h, views[k].area(), surface_line_px(h));
 
   if (overlay) {
     overlay->draw_header(list);
     for (std::size_t k = 0; k < n; ++k) {
       // Labels sit right above the drawn domain, not at the top of the cell.
       const Viewport area = domain_area(k, chosen[k]);
-      const ViewTransform view = fit_view(*snapshots[k], area);
+      const ViewTransform& view = views[k];
+      const Viewport shown = intersect(view.domain_rect(), area);  // the labels sit on what is fitted
       const auto lines = label_lines(k, chosen[k]);
       const float lines_h = overlay->line_px() * lines.size();
-      overlay->draw_lines(list, {view.domain_rect().x, view.domain_rect().y - lines_h, area.width, lines_h}, lines);
+      overlay->draw_lines(list, {shown.x, shown.y - lines_h, area.width, lines_h}, lines);
+      overlay->draw_scale_bar(list, view, intersect(view.to_pixel_rect(snapshots[k]->domain_min, snapshots[k]->domain_max), area));
     }
-    overlay->draw_colour_bar(list, spec.range, colormap_lut(spec.colormap));
+    overlay->draw_footer(list, spec.range, colormap_lut(spec.colormap));
     m.imgui.end_frame();
   }
   m.gl.read(out);

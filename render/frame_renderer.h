@@ -4,7 +4,9 @@
 // Threading: the renderer owns the OSMesa context and the ImGui context, so it is constructed,
 // used and destroyed on one thread, the render thread (DESIGN §5). Per frame: walls and fluid
 // particles are splatted on the CPU into a canvas (particle_layer.h says why), the canvas is
-// drawn as one texture, ImGui draws the overlay over it, and the buffer is read back.
+// drawn as one texture; in the fluid style the water is splatted into a smaller texture instead
+// and resolved over the canvas by a shader (fluid_field.h, fluid_layer.h); ImGui draws the
+// overlay over it, and the buffer is read back.
 #include <memory>
 #include <vector>
 

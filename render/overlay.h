@@ -1,8 +1,11 @@
 #pragma once
-// What the frame says besides the particles (DESIGN §3): a header with case, scheme, surface
-// viscosity on/off, simulated time and probe read-outs; a colour bar with ticks, field name and
-// unit in the footer. The overlay takes its own bands of the frame, so it never hides particles.
-// Sizes scale with the frame height (overlay_font_px), legible from 640×360 to 1920×1080.
+// What the frame says besides the particles (DESIGN §3): a header with the title (case,
+// scheme, surface viscosity on/off), simulated time and the probes' named read-outs; a footer
+// with the colour bar (ticks, field name and unit), a legend of the other colours and a caption.
+// The overlay takes its own bands of the frame, so it never hides particles, and it gives up
+// what does not fit (probe rows, legend, caption) before it takes more than a third of a frame:
+// at 320×180 the flume is still most of the picture. Sizes scale with the frame height
+// (overlay_font_px), legible from 320×180 to 1920×1080.
 #include <string>
 #include <vector>
 
@@ -19,50 +22,69 @@ class ImguiLayer;
 
 /// Colour-bar title: field name and unit, e.g. "pressure [Pa]", "effective viscosity [m²/s]".
 std::string field_label(solver::Field field);
-/// Probe read-out, e.g. "front x = 0.523 m".
-std::string probe_text(const solver::ProbeReading& probe);
 /// "t = 1.250 s".
 std::string time_text(double time);
 
-/// What the header says. Items are joined on a line and wrapped to the frame's width.
+/// A colour that is not the colour map's: a swatch (walls) or a line sample (free surface).
+struct LegendEntry {
+  std::string label;
+  Rgba8 colour;
+  bool line = false;
+};
+
+/// What the overlay says.
 struct OverlayText {
   std::vector<std::string> title;   ///< case, scheme, "surface viscosity on"; joined by " · "
   std::string time;                 ///< right-aligned on the first line
-  std::vector<std::string> probes;  ///< read-outs on the following lines
+  std::vector<std::string> probes;  ///< probe_readouts(), in a grid under the title
   std::string colour_bar_title;     ///< field_label() of the field shown
+  std::vector<LegendEntry> legend;  ///< right of the colour bar, or on a line of its own
+  std::string caption;              ///< under the colour bar, at most two lines
 };
 
 class Overlay {
  public:
-  /// Lay out a width×height frame: header lines (wrapped to the width) and footer. Needs
-  /// imgui inside begin_frame() with font_sizes(height).
+  /// Lay out a width×height frame. Needs imgui inside begin_frame() with font_sizes(height).
   Overlay(ImguiLayer& imgui, int width, int height, const OverlayText& text);
   /// Font sizes the overlay of a frame of `height` px uses.
   static std::vector<float> font_sizes(int height);
 
-  /// The part of the frame left for the particles.
+  /// The part of the frame left for the scene.
   Viewport body() const { return body_; }
   float font_px() const { return font_px_; }
   float line_px() const { return line_px_; }
 
   void draw_header(ImDrawList* list) const;
-  void draw_colour_bar(ImDrawList* list, const ValueRange& range, const ColormapLut& lut) const;
+  /// Colour bar, legend and caption.
+  void draw_footer(ImDrawList* list, const ValueRange& range, const ColormapLut& lut) const;
   /// Lines of text at the top-left of `area` (viewport labels in side-by-side frames).
   void draw_lines(ImDrawList* list, const Viewport& area, const std::vector<std::string>& lines) const;
   /// Wrap `items` into lines no wider than `width` px, joined by `separator`.
   std::vector<std::string> wrap(const std::vector<std::string>& items, float width,
                                 const std::string& separator) const;
+  /// A scale bar of a round length (1, 2 or 5 × 10^k m) at the top-left of `shown` (the
+  /// visible part of the domain, pixels), about a fifth of its width, on a white plate so it
+  /// reads over water and walls.
+  void draw_scale_bar(ImDrawList* list, const ViewTransform& view, const Viewport& shown) const;
 
  private:
   float text_width(const std::string& s) const;
+  std::string ellipsize(const std::string& s, float width) const;
+  float legend_width() const;
 
   ImguiLayer& imgui_;
   int width_, height_;
   float font_px_, line_px_, pad_px_;
-  std::vector<std::string> header_lines_;
+  std::vector<std::string> title_lines_;
   std::string time_;
+  std::vector<std::string> probe_cells_;  // shown, in row-major order
+  int probe_columns_ = 1;
+  float probe_column_px_ = 0;
   std::string bar_title_;
   bool bar_title_beside_ = true;  // else above the bar (narrow frames)
+  std::vector<LegendEntry> legend_;
+  bool legend_beside_ = true;  // else on a line of its own under the ticks
+  std::vector<std::string> caption_lines_;
   Viewport header_, body_, footer_;
 };
 

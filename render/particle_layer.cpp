@@ -1,6 +1,7 @@
 #include "render/particle_layer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -29,6 +30,17 @@ void ParticleLayer::draw(const solver::Snapshot& snapshot, solver::Field field,
     splat_disc(canvas, view.area(), view.to_pixel_x(snapshot.x[i]), view.to_pixel_y(snapshot.y[i]),
                radius, colour);
   }
+}
+
+void ParticleLayer::draw_invalid(const solver::Snapshot& snapshot, solver::Field field, const ValueRange& range,
+                                 const ViewTransform& view, Frame& canvas) const {
+  const std::vector<float>& values = snapshot.field(field);
+  if (values.size() != snapshot.size()) return;  // draw() and FluidField::splat() say why
+  const float radius = particle_radius_px(snapshot.dr0, view);
+  for (std::size_t i = 0; i < snapshot.size(); ++i)
+    if (snapshot.kind[i] == solver::ParticleKind::Fluid && !std::isfinite(range_position(values[i], range)))
+      splat_disc(canvas, view.area(), view.to_pixel_x(snapshot.x[i]), view.to_pixel_y(snapshot.y[i]), radius,
+                 kInvalidValueColour);
 }
 
 }  // namespace overtop::render

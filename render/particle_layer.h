@@ -20,6 +20,10 @@ class ParticleLayer {
   /// Values go through `range` and `lut`; NaN shows as kInvalidValueColour.
   void draw(const solver::Snapshot& snapshot, solver::Field field, const ColormapLut& lut,
             const ValueRange& range, const ViewTransform& view, Frame& canvas) const;
+  /// Only the particles whose value is NaN or Inf, in kInvalidValueColour: the fluid style
+  /// leaves them out of the water body, so they show as loud dots in a hole.
+  void draw_invalid(const solver::Snapshot& snapshot, solver::Field field, const ValueRange& range,
+                    const ViewTransform& view, Frame& canvas) const;
 };
 
 /// Disc radius in pixels for particle spacing dr0: touching discs, never under 0.8 px

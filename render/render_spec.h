@@ -1,18 +1,34 @@
 #pragma once
-// What a frame looks like: size, field, colour map and a fixed range. Plain data.
+// What a frame looks like: size, field, colour map and a fixed range, drawing style, the part
+// of the flume in view. Plain data.
+#include <array>
+#include <optional>
 #include <string>
 
+#include "solver/enum_names.h"
 #include "solver/snapshot.h"
 
 namespace overtop::render {
 
 enum class Colormap { Viridis, Cividis, Turbo, Diverging };
 
+/// How water is drawn: one disc per particle (what an SPH specialist checks), or a continuous
+/// body with a free-surface line (what a report or a class is shown), spray as drops.
+enum class DrawStyle { Particles, Fluid };
+inline constexpr std::array kDrawStyleNames{solver::EnumName<DrawStyle>{DrawStyle::Particles, "particles"},
+                                            solver::EnumName<DrawStyle>{DrawStyle::Fluid, "fluid"}};
+
 // A fixed colour range for the whole run, so that frames are comparable.
 struct ValueRange {
   float min = 0.0f;
   float max = 1.0f;
   bool log = false;  // log10 scale (viscosities)
+};
+
+/// A rectangle of the flume in metres, min < max on both axes.
+struct Region {
+  std::array<float, 2> min{0.0f, 0.0f};
+  std::array<float, 2> max{1.0f, 1.0f};
 };
 
 struct RenderSpec {
@@ -22,6 +38,10 @@ struct RenderSpec {
   Colormap colormap = Colormap::Viridis;
   ValueRange range;
   bool overlay = true;
+  DrawStyle style = DrawStyle::Particles;
+  /// The camera: the region kept in view (aspect kept, so more shows along one axis); none
+  /// frames the whole domain and its walls.
+  std::optional<Region> view;
 };
 
 // Text the overlay shows beside the colour bar; constant over a run.
@@ -30,6 +50,8 @@ struct OverlayInfo {
   std::string scheme;         // "WCSPH" / "ISPH"
   bool surface_viscosity = false;
   std::string label;          // compare: "surface viscosity off" ...
+  std::string title;          // replaces case · scheme · SV on the first line when not empty
+  std::string caption;        // one or two lines under the colour bar (the preset's description)
 };
 
 }  // namespace overtop::render

@@ -32,8 +32,12 @@ class ViewTransform {
   float to_pixel_x(float x) const { return offset_x_ + (x - min_[0]) * scale_; }
   float to_pixel_y(float y) const { return offset_y_ - (y - min_[1]) * scale_; }
   std::array<float, 2> to_pixel(float x, float y) const { return {to_pixel_x(x), to_pixel_y(y)}; }
-  /// Where the domain rectangle lands (inside area()).
+  /// Where the fitted rectangle lands (inside area()).
   const Viewport& domain_rect() const { return fitted_; }
+  /// Where any rectangle [min, max] (m) lands, e.g. the whole domain when a camera region is fitted.
+  Viewport to_pixel_rect(std::array<float, 2> min, std::array<float, 2> max) const {
+    return {to_pixel_x(min[0]), to_pixel_y(max[1]), (max[0] - min[0]) * scale_, (max[1] - min[1]) * scale_};
+  }
   /// The rectangle given; drawing is clipped to it.
   const Viewport& area() const { return area_; }
 

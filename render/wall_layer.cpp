@@ -8,8 +8,10 @@
 namespace overtop::render {
 
 void WallLayer::draw_particles(const solver::Snapshot& snapshot, const ViewTransform& view,
-                               Frame& canvas) const {
-  const float radius = particle_radius_px(snapshot.dr0, view);
+                               Frame& canvas, bool solid) const {
+  // 0.75 dr0 covers the whole square lattice (its diagonal half-gap is 0.71 dr0).
+  const float radius = solid ? std::max(0.75f * snapshot.dr0 * view.scale(), 0.8f)
+                             : particle_radius_px(snapshot.dr0, view);
   for (std::size_t i = 0; i < snapshot.size(); ++i) {
     const solver::ParticleKind kind = snapshot.kind[i];
     if (kind == solver::ParticleKind::Fluid) continue;

@@ -15,8 +15,10 @@ inline constexpr Rgba8 kWallLineColour{64, 64, 64, 255};
 
 class WallLayer {
  public:
-  /// Splat wall and paddle particles (drawn before the fluid).
-  void draw_particles(const solver::Snapshot& snapshot, const ViewTransform& view, Frame& canvas) const;
+  /// Splat wall and paddle particles (drawn before the fluid). `solid`: discs wide enough to
+  /// overlap (0.75 dr0), so walls read as one solid body, as the fluid style draws them.
+  void draw_particles(const solver::Snapshot& snapshot, const ViewTransform& view, Frame& canvas,
+                      bool solid = false) const;
   /// Draw the wall polylines (drawn after the fluid).
   void draw_outlines(const solver::Snapshot& snapshot, const ViewTransform& view, Frame& canvas) const;
 };

@@ -36,7 +36,7 @@ RenderSpec spec_for(solver::Field field, int width, int height) {
 }
 
 OverlayInfo tank_info(bool sv) {
-  return {"dam break", "WCSPH", sv, ""};
+  return {"dam break", "WCSPH", sv, "", "", ""};
 }
 
 // One renderer for the whole suite: one GL context per thread, and gtest runs on one thread.
@@ -71,8 +71,8 @@ TEST(FrameRenderer, SideBySideMatchesGolden) {
   const solver::Snapshot off = tank_snapshot(1.0f), on = tank_snapshot(0.6f);
   Frame frame;
   renderer().draw_side_by_side({&off, &on}, spec_for(solver::Field::Speed, 320, 180),
-                               {{"dam break", "WCSPH", false, "surface viscosity off"},
-                                {"dam break", "WCSPH", true, "surface viscosity on"}},
+                               {{"dam break", "WCSPH", false, "surface viscosity off", "", ""},
+                                {"dam break", "WCSPH", true, "surface viscosity on", "", ""}},
                                frame);
   EXPECT_TRUE(matches_golden(frame, "side_by_side_speed_320x180"));
 }
