@@ -223,7 +223,10 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
     return out_cells;
   };
   auto label_lines = [&](std::size_t k, const Viewport& c) {
-    return overlay && !labels[k].empty() ? overlay->wrap(labels[k], c.width, "    ") : std::vector<std::string>{};
+    if (!overlay || labels[k].empty()) return std::vector<std::string>{};
+    std::vector<std::string> lines = overlay->wrap(labels[k], c.width, "    ");
+    for (std::string& line : lines) line = overlay->ellipsize(line, c.width);  // never into the next cell
+    return lines;
   };
   auto domain_area = [&](std::size_t k, const Viewport& c) {
     const float label_h = overlay ? overlay->line_px() * label_lines(k, c).size() : 0.0f;

@@ -90,7 +90,15 @@ Overlay::Overlay(ImguiLayer& imgui, int width, int height, const OverlayText& te
   }
   if (n > 0 && max_rows > 0) {
     const std::vector<float> w = column_widths(probe_columns_);
-    probe_column_px_ = *std::max_element(w.begin(), w.end()) + gap;
+    // Columns as wide as their widest cell, the spare width shared out as gaps between them.
+    float total = 0;
+    for (float x : w) total += x;
+    const float spread = probe_columns_ > 1 ? std::clamp((usable - total) / (probe_columns_ - 1), gap, 4.0f * gap) : 0.0f;
+    float x = pad_px_;
+    for (float cw : w) {
+      probe_column_x_.push_back(std::round(x));
+      x += cw + spread;
+    }
     const int rows = (n + probe_columns_ - 1) / probe_columns_;
     if (rows > max_rows) {
       const int shown = max_rows * probe_columns_ - 1;
@@ -180,7 +188,7 @@ void Overlay::draw_header(ImDrawList* list) const {
   const float top = pad_px_ + line_px_ * title_lines_.size();
   for (std::size_t k = 0; k < probe_cells_.size(); ++k) {
     const int row = static_cast<int>(k) / probe_columns_, column = static_cast<int>(k) % probe_columns_;
-    list->AddText(font, font_px_, ImVec2(pad_px_ + column * probe_column_px_, top + line_px_ * row), kTextColour,
+    list->AddText(font, font_px_, ImVec2(probe_column_x_[column], top + line_px_ * row), kTextColour,
                   probe_cells_[k].c_str());
   }
 }
@@ -264,7 +272,7 @@ void Overlay::draw_footer(ImDrawList* list, const ValueRange& range, const Color
 
 void Overlay::draw_scale_bar(ImDrawList* list, const ViewTransform& view, const Viewport& shown) const {
   const float x0 = shown.x, y0 = shown.y, x1 = shown.x + shown.width;
-  if (x1 - x0 < 8 * font_px_ || view.scale() <= 0) return;
+  if (x1 - x0 < 14 * font_px_ || view.scale() <= 0) return;  // too small a scene to spare room
   const double target_m = 0.2 * (x1 - x0) / view.scale();
   const double decade = std::pow(10.0, std::floor(std::log10(target_m)));
   double length_m = decade;

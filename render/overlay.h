@@ -62,6 +62,8 @@ class Overlay {
   /// Wrap `items` into lines no wider than `width` px, joined by `separator`.
   std::vector<std::string> wrap(const std::vector<std::string>& items, float width,
                                 const std::string& separator) const;
+  /// `s`, cut to `width` px with "…" when longer.
+  std::string ellipsize(const std::string& s, float width) const;
   /// A scale bar of a round length (1, 2 or 5 × 10^k m) at the top-left of `shown` (the
   /// visible part of the domain, pixels), about a fifth of its width, on a white plate so it
   /// reads over water and walls.
@@ -69,7 +71,6 @@ class Overlay {
 
  private:
   float text_width(const std::string& s) const;
-  std::string ellipsize(const std::string& s, float width) const;
   float legend_width() const;
 
   ImguiLayer& imgui_;
@@ -79,7 +80,7 @@ class Overlay {
   std::string time_;
   std::vector<std::string> probe_cells_;  // shown, in row-major order
   int probe_columns_ = 1;
-  float probe_column_px_ = 0;
+  std::vector<float> probe_column_x_;  // left edge of each column
   std::string bar_title_;
   bool bar_title_beside_ = true;  // else above the bar (narrow frames)
   std::vector<LegendEntry> legend_;

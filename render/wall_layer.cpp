@@ -1,22 +1,59 @@
 #include "render/wall_layer.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 #include "render/particle_layer.h"
 #include "render/raster.h"
 
 namespace overtop::render {
 
+namespace {
+
+// Unit direction of the wall polyline segment nearest to (x, y) (m); along x when there is none.
+std::array<float, 2> wall_direction(const solver::Snapshot& s, float x, float y) {
+  std::array<float, 2> best{1.0f, 0.0f};
+  float best_d2 = 1e30f;
+  for (const auto& line : s.walls)
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const float ax = line[k - 1][0], ay = line[k - 1][1];
+      const float ex = line[k][0] - ax, ey = line[k][1] - ay;
+      const float len2 = ex * ex + ey * ey;
+      if (len2 <= 0.0f) continue;
+      const float t = std::clamp(((x - ax) * ex + (y - ay) * ey) / len2, 0.0f, 1.0f);
+      const float dx = x - ax - t * ex, dy = y - ay - t * ey;
+      const float d2 = dx * dx + dy * dy;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        const float len = std::sqrt(len2);
+        best = {ex / len, ey / len};
+      }
+    }
+  return best;
+}
+
+}  // namespace
+
 void WallLayer::draw_particles(const solver::Snapshot& snapshot, const ViewTransform& view,
                                Frame& canvas, bool solid) const {
-  // 0.75 dr0 covers the whole square lattice (its diagonal half-gap is 0.71 dr0).
-  const float radius = solid ? std::max(0.75f * snapshot.dr0 * view.scale(), 0.8f)
-                             : particle_radius_px(snapshot.dr0, view);
+  const float radius = particle_radius_px(snapshot.dr0, view);
+  const float side = snapshot.dr0 * view.scale();
   for (std::size_t i = 0; i < snapshot.size(); ++i) {
     const solver::ParticleKind kind = snapshot.kind[i];
     if (kind == solver::ParticleKind::Fluid) continue;
-    splat_disc(canvas, view.area(), view.to_pixel_x(snapshot.x[i]), view.to_pixel_y(snapshot.y[i]),
-               radius, kind == solver::ParticleKind::Paddle ? kPaddleColour : kWallColour);
+    const Rgba8 colour = kind == solver::ParticleKind::Paddle ? kPaddleColour : kWallColour;
+    const float cx = view.to_pixel_x(snapshot.x[i]), cy = view.to_pixel_y(snapshot.y[i]);
+    if (!solid || side < 2.0f) {
+      splat_disc(canvas, view.area(), cx, cy, solid ? std::max(radius, 0.75f * side) : radius, colour);
+      continue;
+    }
+    // Solid: a dr0 × dr0 tile turned along the nearest wall line (a segment dr0 long and dr0
+    // wide), so the layers close up without gaps and the wall face stays flush with its line
+    // instead of scalloped by discs. Half a pixel more each way hides the anti-aliased seams.
+    const std::array<float, 2> t = wall_direction(snapshot, snapshot.x[i], snapshot.y[i]);
+    const float hx = 0.5f * (side * t[0]), hy = -0.5f * (side * t[1]);  // pixel y points down
+    draw_segment(canvas, view.area(), cx - hx, cy - hy, cx + hx, cy + hy, side + 0.5f, colour);
   }
 }
 

@@ -232,6 +232,11 @@ void JsonObject::type_problem(std::string_view key, std::string_view expected, c
 
 bool JsonObject::has(std::string_view key) { return find(key) != nullptr; }
 
+bool JsonObject::is_string(std::string_view key) {
+  const json* value = find(key);
+  return value && value->is_string();
+}
+
 bool JsonObject::require(std::string_view key, std::string_view expected) {
   if (has(key)) return true;
   // Inside an object that is itself missing or wrong, that one problem says it all.

@@ -95,6 +95,8 @@ class JsonObject {
   std::string pointer(std::string_view key) const { return child_pointer(pointer(), key); }
   /// Whether `key` is present; marks it known.
   bool has(std::string_view key);
+  /// Whether `key` holds a string (for keys that take a name or an object).
+  bool is_string(std::string_view key);
   /// Like has(), but a problem "expected <expected>, found nothing" when absent (unless this
   /// object is itself absent or not an object).
   bool require(std::string_view key, std::string_view expected);

@@ -17,6 +17,8 @@ struct OutputSpec {
   bool video = true;
   bool png = false;
   bool vtk = false;
+  std::string title;    // overlay's first line; empty: case · scheme · surface viscosity
+  std::string caption;  // under the colour bar; default: the description's first clause
   // Simulated seconds between output instants.
   double interval() const { return playback / fps; }
 };

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "app/preset/camera_view.h"
 #include "app/preset/json_reader.h"
 #include "render/colormap.h"
 #include "solver/probes/wave_gauge.h"
@@ -405,7 +406,18 @@ void read_structure(JsonObject root, solver::CaseSpec& spec) {
   spec.structure = s;
 }
 
-void read_output(JsonObject root, double duration, OutputSpec& out) {
+// The description's first clause (up to "; " or the end of its first sentence): what a caption
+// under a frame has room for.
+std::string first_clause(const std::string& text) {
+  std::size_t end = text.size();
+  for (const char* stop : {"; ", ". ", ": "}) end = std::min(end, text.find(stop));
+  std::string clause = text.substr(0, end);
+  if (!clause.empty() && clause.back() == '.') clause.pop_back();
+  return clause;
+}
+
+void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out) {
+  const double duration = spec.duration;
   JsonObject obj = root.object("output");
   out.fps = obj.number("fps", out.fps);
   need(obj, "fps", out.fps > 0.0, "a number > 0 (frames per video second)", out.fps);
@@ -443,6 +455,10 @@ void read_output(JsonObject root, double duration, OutputSpec& out) {
     out.render.range.max = static_cast<float>((*range)[1]);
   }
   out.render.overlay = obj.boolean("overlay", out.render.overlay);
+  out.render.style = obj.choice("style", out.render.style, render::kDrawStyleNames);
+  out.render.view = read_camera_view(obj, spec);
+  out.title = obj.string("title", out.title);
+  out.caption = obj.string("caption", first_clause(spec.description));
   out.video = obj.boolean("video", out.video);
   out.png = obj.boolean("png", out.png);
   out.vtk = obj.boolean("vtk", out.vtk);
@@ -466,7 +482,7 @@ void read_preset(JsonObject root, const std::string& default_name, const std::fi
   read_physics(root, spec);
   read_probes(root, preset_dir, spec, preset.references);
   read_waves(root, preset_dir, spec);
-  read_output(root, spec.duration, preset.output);
+  read_output(root, spec, preset.output);
   read_overtopping_formulas(root, preset.formulas);
 }
 

@@ -51,6 +51,8 @@ render::OverlayInfo overlay_info(const Preset& preset, const std::string& label)
   info.scheme = solver::label_of(solver::kSchemeNames, preset.spec.solver.scheme);
   info.surface_viscosity = preset.spec.surface_viscosity.enabled;
   info.label = label;
+  info.title = preset.output.title;
+  info.caption = preset.output.caption;
   return info;
 }
 
