@@ -1,5 +1,6 @@
 // Draw + encode: frames per second at 1280×720 for a real 20 000-particle dam-break snapshot,
-// through FrameRenderer and VideoEncoder as `overtop run` uses them (issue 6 target: ≥ 25 fps).
+// through FrameRenderer and VideoEncoder as `overtop run` uses them, in the particles style
+// (argument 0) and the fluid style (1) (issue 28 target: ≥ 60 fps in either).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -26,6 +27,7 @@ void BM_DrawAndEncode720p(benchmark::State& state) {
   const overtop::solver::Snapshot snap = dam_break_snapshot();
   overtop::render::RenderSpec spec;
   spec.field = overtop::solver::Field::Pressure;
+  spec.style = state.range(0) == 0 ? overtop::render::DrawStyle::Particles : overtop::render::DrawStyle::Fluid;
   spec.range = overtop::render::default_range(spec.field, {1000.0, 9.81, 2.0, 0.0, 1e-6, 0.01});
   overtop::render::OverlayInfo info{"dam_break_1m", "WCSPH", false, "", "", ""};
   overtop::render::FrameRenderer renderer(spec.width, spec.height);
@@ -42,6 +44,6 @@ void BM_DrawAndEncode720p(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_DrawAndEncode720p)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_DrawAndEncode720p)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 
 }  // namespace

@@ -1,4 +1,5 @@
-// Draw time per frame at 1280×720 (DESIGN §3; issue 5 target: 20 000 particles in ≤ 20 ms).
+// Draw time per frame at 1280×720 in both styles (DESIGN §3; issue 5 target: 20 000 particles
+// in ≤ 20 ms).
 // Hand-made dam-break snapshots: a 2H × H column (H = 0.6 m) in a 5.4H × 3H tank, three wall
 // layers, overlay on. The particle count sets dr0, so particles fill the same area on screen.
 #include <benchmark/benchmark.h>
@@ -48,6 +49,7 @@ Snapshot dam_break(int fluid_particles) {
 void BM_DrawFrame(benchmark::State& state) {
   const Snapshot snapshot = dam_break(static_cast<int>(state.range(0)));
   overtop::render::RenderSpec spec;  // 1280×720, pressure, overlay on
+  spec.style = state.range(1) == 0 ? overtop::render::DrawStyle::Particles : overtop::render::DrawStyle::Fluid;
   overtop::render::PhysicalScales scales;
   scales.height = 0.6;
   scales.dr0 = snapshot.dr0;
@@ -63,6 +65,7 @@ void BM_DrawFrame(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(snapshot.size());
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_DrawFrame)->Arg(20000)->Arg(200000)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Arguments: fluid particles, style (0 particles, 1 fluid).
+BENCHMARK(BM_DrawFrame)->ArgsProduct({{20000, 200000}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

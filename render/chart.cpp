@@ -17,6 +17,7 @@ constexpr ImU32 kTextColour = IM_COL32(25, 25, 25, 255);
 constexpr ImU32 kAxisColour = IM_COL32(60, 60, 60, 255);
 constexpr ImU32 kGridColour = IM_COL32(226, 226, 226, 255);
 constexpr Rgba8 kBandDefault{120, 120, 120, 255};
+constexpr Rgba8 kCursorColour{213, 94, 0, 255};  // Okabe–Ito vermilion: "now" in a live chart
 
 // Okabe & Ito (2008) colour-blind-safe palette, yellow left out (too pale on white).
 constexpr Rgba8 kPalette[] = {{0, 114, 178, 255},  {213, 94, 0, 255},   {0, 158, 115, 255},
@@ -94,15 +95,20 @@ std::vector<float> chart_font_sizes(int width, int height) {
 }
 
 void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, int width, int height) {
-  const std::vector<float> sizes = chart_font_sizes(width, height);
+  draw_chart(imgui, list, spec, 0.0f, 0.0f, width, height);
+}
+
+void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, float ox, float oy, int width,
+                int height) {
+  const std::vector<float> sizes =
+      spec.font_px ? std::vector<float>{*spec.font_px, std::round(*spec.font_px * 1.25f)} : chart_font_sizes(width, height);
   const float f = sizes[0], title_px = sizes[1];
   ImFont* font = imgui.font(f);
   ImFont* title_font = imgui.font(title_px);
   const float line = std::round(f * 1.25f), pad = std::round(f * 0.7f);
   const float tick_len = std::max(3.0f, std::round(0.35f * f));
 
-  list->AddRectFilled(ImVec2(0, 0), ImVec2(static_cast<float>(width), static_cast<float>(height)),
-                      IM_COL32(255, 255, 255, 255));
+  list->AddRectFilled(ImVec2(ox, oy), ImVec2(ox + width, oy + height), IM_COL32(255, 255, 255, 255));
 
   // Axes from the data (or the spec's fixed ranges).
   std::vector<const std::vector<double>*> xs, ys;
@@ -127,14 +133,14 @@ void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, int 
 
   // Margins from what goes in them: title on top, y label and tick labels left, x tick labels
   // and x label below.
-  const float top = pad + (spec.title.empty() ? 0 : std::round(title_px * 1.3f));
-  const float bottom = height - pad - (spec.x_label.empty() ? 0 : line) - line - tick_len;
+  const float top = oy + pad + (spec.title.empty() ? 0 : std::round(title_px * 1.3f));
+  const float bottom = oy + height - pad - (spec.x_label.empty() ? 0 : line) - line - tick_len;
   y_axis.px0 = bottom, y_axis.px1 = top + 0.5f * f;
   const std::vector<Tick> y_ticks = y_axis.ticks(bottom - top, 3.0f * f);
   float y_label_w = 0;
   for (const Tick& t : y_ticks) y_label_w = std::max(y_label_w, text_width(font, f, t.label));
-  const float left = pad + (spec.y_label.empty() ? 0 : line) + y_label_w + tick_len + 0.4f * f;
-  const float right = width - 1.5f * f;
+  const float left = ox + pad + (spec.y_label.empty() ? 0 : line) + y_label_w + tick_len + 0.4f * f;
+  const float right = ox + width - 1.5f * f;
   x_axis.px0 = left, x_axis.px1 = right;
   const std::vector<Tick> x_ticks = x_axis.ticks(right - left, 6.0f * f);
   const ImVec2 plot_min(left, top), plot_max(right, bottom);
@@ -199,6 +205,10 @@ void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, int 
         if (x_axis.valid(s.xs[i]) && y_axis.valid(s.ys[i]))
           list->AddCircleFilled(ImVec2(x_axis.map(s.xs[i]), y_axis.map(s.ys[i])), marker_r, to_imgui(colour), 12);
   }
+  if (spec.cursor_x && x_axis.valid(*spec.cursor_x)) {
+    const float x = std::round(x_axis.map(*spec.cursor_x)) + 0.5f;
+    list->AddLine(ImVec2(x, top), ImVec2(x, bottom), to_imgui(kCursorColour), std::max(1.0f, 0.1f * f));
+  }
   list->PopClipRect();
 
   // Axis box, ticks and tick labels.
@@ -224,7 +234,7 @@ void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, int 
   // Title, axis labels.
   if (!spec.title.empty()) {
     const float w = text_width(title_font, title_px, spec.title);
-    list->AddText(title_font, title_px, ImVec2(std::round(0.5f * (left + right - w)), pad), kTextColour,
+    list->AddText(title_font, title_px, ImVec2(std::round(0.5f * (left + right - w)), oy + pad), kTextColour,
                   spec.title.c_str());
   }
   if (!spec.x_label.empty()) {
@@ -233,7 +243,7 @@ void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, int 
                   kTextColour, spec.x_label.c_str());
   }
   if (!spec.y_label.empty())
-    add_vertical_text(list, font, f, pad + 0.5f * line, 0.5f * (top + bottom), spec.y_label);
+    add_vertical_text(list, font, f, ox + pad + 0.5f * line, 0.5f * (top + bottom), spec.y_label);
 
   // Legend, top right inside the plot.
   struct Entry {

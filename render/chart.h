@@ -42,6 +42,8 @@ struct ChartSpec {
   std::optional<Band> band;
   std::optional<std::array<double, 2>> x_range;  ///< default: from the data
   std::optional<std::array<double, 2>> y_range;
+  std::optional<double> cursor_x;  ///< a vertical line at this x (the current time of a live chart)
+  std::optional<float> font_px;    ///< body text size; default chart_font_sizes(); the title is 1.25×
 };
 
 /// Font sizes a chart of width×height px uses (body and title).
@@ -49,5 +51,8 @@ std::vector<float> chart_font_sizes(int width, int height);
 /// Draw `spec` over a width×height frame (white background included). Needs imgui inside
 /// begin_frame() with chart_font_sizes(). Values ≤ 0 on a log axis and NaNs break the line.
 void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, int width, int height);
+/// The same in the width×height rectangle at (x0, y0) of the frame (the video's chart strip).
+void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, float x0, float y0, int width,
+                int height);
 
 }  // namespace overtop::render

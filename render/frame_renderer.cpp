@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/chart_strip.h"
 #include "render/colormap.h"
 #include "render/fluid_field.h"
 #include "render/fluid_layer.h"
@@ -150,13 +151,13 @@ FrameRenderer::FrameRenderer(int width, int height) {
 FrameRenderer::~FrameRenderer() = default;
 
 void FrameRenderer::draw(const solver::Snapshot& snapshot, const RenderSpec& spec,
-                         const OverlayInfo& info, Frame& out) {
-  draw_side_by_side({&snapshot}, spec, {info}, out);
+                         const OverlayInfo& info, Frame& out, const ChartStrip* strip) {
+  draw_side_by_side({&snapshot}, spec, {info}, out, strip);
 }
 
 void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>& snapshots,
                                       const RenderSpec& spec, const std::vector<OverlayInfo>& infos,
-                                      Frame& out) {
+                                      Frame& out, const ChartStrip* strip) {
   check_size(spec.width, spec.height);
   if (snapshots.empty() || snapshots.size() != infos.size())
     throw std::runtime_error("draw_side_by_side: " + std::to_string(snapshots.size()) + " snapshots and " +
@@ -175,8 +176,13 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
   ImDrawList* list = nullptr;
   std::unique_ptr<Overlay> overlay;
   Viewport body;
+  const bool charts = strip && !strip->series.empty();
+  if (spec.overlay || charts) {
+    std::vector<float> fonts = Overlay::font_sizes(h);
+    for (float f : chart_strip_font_sizes(h)) fonts.push_back(f);
+    list = m.imgui.begin_frame(w, h, fonts);
+  }
   if (spec.overlay) {
-    list = m.imgui.begin_frame(w, h, Overlay::font_sizes(h));
     OverlayText text;
     const OverlayInfo& first = infos.front();
     if (!first.title.empty()) text.title = {first.title};
@@ -193,6 +199,13 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
   } else {
     const float margin = bare_margin(h);
     body = {margin, margin, w - 2 * margin, h - 2 * margin};
+  }
+  // The chart strip takes the bottom of the body, under the scene.
+  Viewport strip_area;
+  if (charts) {
+    const float strip_h = chart_strip_height(body.height);
+    strip_area = {body.x, body.y + body.height - strip_h, body.width, strip_h};
+    body.height -= strip_h + bare_margin(h);
   }
 
   // Viewports: one cell per snapshot, in a row or a column, whichever draws the domains
@@ -263,8 +276,9 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
       overlay->draw_scale_bar(list, view, intersect(view.to_pixel_rect(snapshots[k]->domain_min, snapshots[k]->domain_max), area));
     }
     overlay->draw_footer(list, spec.range, colormap_lut(spec.colormap));
-    m.imgui.end_frame();
   }
+  if (charts) draw_chart_strip(m.imgui, list, *strip, snapshots.front()->time, strip_area, h);
+  if (list) m.imgui.end_frame();
   m.gl.read(out);
 }
 

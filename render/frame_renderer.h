@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "render/chart.h"
+#include "render/chart_strip.h"
 #include "render/frame.h"
 #include "render/render_spec.h"
 #include "solver/snapshot.h"
@@ -29,13 +30,14 @@ class FrameRenderer {
   FrameRenderer& operator=(const FrameRenderer&) = delete;
 
   /// One snapshot at spec.width×spec.height, coloured by spec.field through spec.colormap and
-  /// the fixed spec.range; overlay when spec.overlay.
-  void draw(const solver::Snapshot& snapshot, const RenderSpec& spec, const OverlayInfo& info, Frame& out);
+  /// the fixed spec.range; overlay when spec.overlay; `strip`'s charts under the scene when given.
+  void draw(const solver::Snapshot& snapshot, const RenderSpec& spec, const OverlayInfo& info, Frame& out,
+            const ChartStrip* strip = nullptr);
   /// Several snapshots in one frame with one shared spec and range; each viewport carries its
   /// info's label (or "surface viscosity on/off"). Viewports go side by side, or stacked when
   /// that gives the domains a larger scale (long flumes).
   void draw_side_by_side(const std::vector<const solver::Snapshot*>& snapshots, const RenderSpec& spec,
-                         const std::vector<OverlayInfo>& infos, Frame& out);
+                         const std::vector<OverlayInfo>& infos, Frame& out, const ChartStrip* strip = nullptr);
   /// A chart of width×height through the same context.
   void draw_chart(const ChartSpec& spec, int width, int height, Frame& out);
 

@@ -2,6 +2,7 @@
 // The preset's `output` block: what a run writes.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/render_spec.h"
 
@@ -19,6 +20,11 @@ struct OutputSpec {
   bool vtk = false;
   std::string title;    // overlay's first line; empty: case · scheme · surface viscosity
   std::string caption;  // under the colour bar; default: the description's first clause
+  // The video's chart strip: each a probe's column, e.g. {"gate", "volume", "m3/m"}.
+  struct ChartSeries {
+    std::string probe, column, unit;
+  };
+  std::vector<ChartSeries> charts;
   // Simulated seconds between output instants.
   double interval() const { return playback / fps; }
 };

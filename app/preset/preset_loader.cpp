@@ -15,6 +15,7 @@
 #include "app/preset/camera_view.h"
 #include "app/preset/json_reader.h"
 #include "render/colormap.h"
+#include "solver/probes/probe.h"
 #include "solver/probes/wave_gauge.h"
 #include "solver/snapshot.h"
 #include "solver/spec_check.h"
@@ -459,6 +460,17 @@ void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out)
   out.render.view = read_camera_view(obj, spec);
   out.title = obj.string("title", out.title);
   out.caption = obj.string("caption", first_clause(spec.description));
+  // Charts name "<probe>.<column>", the columns its CSV has (the probe's own list, so the two
+  // never disagree).
+  std::vector<std::string> names;
+  std::vector<OutputSpec::ChartSeries> columns;
+  for (const solver::ProbeSpec& ps : spec.probes)
+    if (const auto probe = solver::make_probe(ps, spec))
+      for (const solver::ProbeColumn& c : probe->columns()) {
+        names.push_back(ps.name + "." + c.name);
+        columns.push_back({ps.name, c.name, c.unit});
+      }
+  for (std::size_t k : obj.choice_list("charts", names)) out.charts.push_back(columns[k]);
   out.video = obj.boolean("video", out.video);
   out.png = obj.boolean("png", out.png);
   out.vtk = obj.boolean("vtk", out.vtk);

@@ -9,6 +9,7 @@
 #include "render/frame.h"
 #include "render/frame_renderer.h"
 #include "render/png_writer.h"
+#include "render/probe_readout.h"
 #include "render/video_encoder.h"
 
 namespace overtop::app {
@@ -77,6 +78,14 @@ void RenderThread::run() {
 
   try {
     render::Frame frame;
+    // The chart strip's series grow by one sample per frame, from the probe read-outs each
+    // snapshot carries (single runs; compare frames have none).
+    render::ChartStrip strip;
+    strip.t_end = job_.duration;
+    for (const OutputSpec::ChartSeries& c : out.charts)
+      strip.series.push_back({fmt::format("{}: {} [{}]", c.probe, render::column_symbol(c.column),
+                                          render::typeset_unit(c.unit)),
+                              {}, {}});
     std::vector<std::unique_ptr<solver::Snapshot>> taken(queues_.size());
     std::vector<const solver::Snapshot*> drawn(queues_.size());
     auto give_back = [&] {
@@ -97,7 +106,14 @@ void RenderThread::run() {
         break;
       }
       if (renderer) {
-        if (drawn.size() == 1) renderer->draw(*drawn[0], job_.render, job_.overlays[0], frame);
+        for (std::size_t k = 0; k < strip.series.size(); ++k)
+          for (const solver::ProbeReading& r : drawn[0]->probes)
+            if (r.name == out.charts[k].probe && r.label == out.charts[k].column) {
+              strip.series[k].t.push_back(drawn[0]->time);
+              strip.series[k].value.push_back(r.value);
+            }
+        if (drawn.size() == 1)
+          renderer->draw(*drawn[0], job_.render, job_.overlays[0], frame, strip.series.empty() ? nullptr : &strip);
         else renderer->draw_side_by_side(drawn, job_.render, job_.overlays, frame);
         if (encoder) encoder->push(frame);
         if (out.png) {

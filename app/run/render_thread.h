@@ -28,6 +28,7 @@ struct FrameJob {
   render::RenderSpec render;  // range resolved
   std::vector<render::OverlayInfo> overlays;  // one per queue, in queue order
   std::string video_name = "video.mp4";       // in run_dir
+  double duration = 0.0;                      // s, the time axis of the chart strip
 };
 
 class RenderThread {

@@ -166,7 +166,9 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   const OutputSpec& out = preset.output;
   if (out.video || out.png || out.vtk)
     renderer = std::make_unique<RenderThread>(
-        FrameJob{outcome.folder, out, resolve_render_spec(preset), {overlay_info(preset, options.label)}}, queue);
+        FrameJob{outcome.folder, out, resolve_render_spec(preset), {overlay_info(preset, options.label)}, "video.mp4",
+                 spec.duration},
+        queue);
 
   Progress progress(spec.duration, !options.quiet);
   const double interval = out.interval();

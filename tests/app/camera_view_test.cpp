@@ -108,3 +108,21 @@ TEST(CameraView, StructureTargetNeedsAStructure) {
 
 }  // namespace
 }  // namespace overtop::app
+
+namespace overtop::app {
+namespace {
+
+TEST(ChartsKey, NamesProbeColumnsAndRefusesOthers) {
+  const LoadResult r = load(json::object(), {R"(output.charts=["g1.eta","q.volume"])"});
+  ASSERT_TRUE(r.ok()) << format_problems(r.problems);
+  ASSERT_EQ(r.preset->output.charts.size(), 2u);
+  EXPECT_EQ(r.preset->output.charts[1].probe, "q");
+  EXPECT_EQ(r.preset->output.charts[1].column, "volume");
+  EXPECT_EQ(r.preset->output.charts[1].unit, "m3/m");
+  EXPECT_EQ(problems({{"output", {{"charts", {"g1.height"}}}}}),
+            "cases/x.json: /output/charts/0: expected one of \"g1.eta\", \"g1.surface_y\", \"q.volume\", "
+            "\"q.discharge\", found \"g1.height\"\n");
+}
+
+}  // namespace
+}  // namespace overtop::app
