@@ -54,7 +54,7 @@ TEST(ChartStrip, UnderTheSceneMatchesGolden) {
   const ChartStrip s = strip();
   Frame frame;
   renderer().draw(testing::tank_snapshot(), strip_spec(), kInfo, frame, &s);
-  EXPECT_TRUE(matches_golden(frame, "chart_strip_fluid_640x360"));
+  EXPECT_TRUE(testing::matches_golden(frame, "chart_strip_fluid_640x360"));
 }
 
 TEST(ChartStrip, CursorMarksTheSnapshotTime) {
@@ -72,7 +72,7 @@ TEST(ChartStrip, CursorMarksTheSnapshotTime) {
       bool found = false;
       for (int x = 0; x < frame.width && !found; ++x) {
         const std::uint8_t* p = frame.row(y) + 4 * x;
-        found = p[0] > 200 && p[1] > 80 && p[1] < 110 && p[2] < 20;
+        found = p[0] > 180 && p[0] - p[2] > 100 && p[1] + 40 < p[0];  // vermilion, anti-aliased
       }
       rows += found;
     }
