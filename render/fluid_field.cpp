@@ -41,6 +41,9 @@ void FluidField::splat(const solver::Snapshot& snapshot, solver::Field field, co
                              std::to_string(n) + " particles");
   width_ = height_ = 0;
   const float dr0_px = snapshot.dr0 * view.scale();
+  // dr0/2 per texel: a drop (radius dr0/2) is then a texel wide, the least that bilinear
+  // filtering draws as a round dot wherever it falls; at 0.75 dr0 (measured 1.3 ms less splat
+  // at 20 000 particles) drops came out as slivers.
   texel_px_ = std::max(1.0f, 0.5f * dr0_px);
   const float dr0_t = dr0_px / texel_px_;
   // Support in texels: 2·dr0, at least 1.5 texels so that bilinear filtering has a shape to
