@@ -44,6 +44,8 @@ void BM_DrawAndEncode720p(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_DrawAndEncode720p)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+// Process CPU time (all threads: llvmpipe's rasteriser and x264's too) beside the real time, so that
+// a figure taken on a loaded machine still says what a frame costs.
+BENCHMARK(BM_DrawAndEncode720p)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->MinTime(3.0);
 
 }  // namespace

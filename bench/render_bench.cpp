@@ -66,6 +66,6 @@ void BM_DrawFrame(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 // Arguments: fluid particles, style (0 particles, 1 fluid).
-BENCHMARK(BM_DrawFrame)->ArgsProduct({{20000, 200000}, {0, 1}})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DrawFrame)->ArgsProduct({{20000, 200000}, {0, 1}})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace
