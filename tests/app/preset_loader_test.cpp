@@ -171,7 +171,7 @@ TEST(PresetLoader, UnknownKeyFarFromAnyListsTheKnownOnes) {
   EXPECT_EQ(problems(load_patched({{"output", {{"bitrate", 5}}}})),
             "cases/x.json: /output/bitrate: expected a known key (one of \"fps\", \"playback\", \"width\", "
             "\"height\", \"field\", \"colormap\", \"range\", \"overlay\", \"style\", \"view\", \"title\", "
-            "\"caption\", \"video\", \"png\", \"vtk\"), "
+            "\"caption\", \"charts\", \"video\", \"png\", \"vtk\"), "
             "found \"bitrate\"\n");
 }
 
