@@ -18,7 +18,9 @@ int chart_width(const ChartStrip& strip, const Viewport& area) {
 }  // namespace
 
 float chart_strip_height(float body_height) {
-  return std::round(std::clamp(0.25f * body_height, std::min(90.0f, 0.5f * body_height), 0.5f * body_height));
+  // Below 90 px a chart is its labels and no plot; a scene of half the body would be lost too.
+  if (0.5f * body_height < kMinChartStripPx) return 0.0f;
+  return std::round(std::clamp(0.25f * body_height, kMinChartStripPx, 0.5f * body_height));
 }
 
 std::vector<float> chart_strip_font_sizes(int frame_height) {

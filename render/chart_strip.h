@@ -24,8 +24,10 @@ struct ChartStrip {
   double t_end = 1.0;  ///< s, the end of the time axis (the run's duration)
 };
 
-/// Height of the strip in a body `body_height` px high: a quarter of it, at least 90 px
-/// (a chart's title, plot and tick labels at 11 px text), at most half.
+/// The least height of a strip chart: title, plot and tick labels at 11 px text.
+inline constexpr float kMinChartStripPx = 90.0f;
+/// Height of the strip in a body `body_height` px high: a quarter of it, at least
+/// kMinChartStripPx, at most half; 0 (no strip) when half the body is less than that.
 float chart_strip_height(float body_height);
 /// Font sizes the strip's charts use in a frame `frame_height` px high: 0.7 of the overlay's
 /// text, at least 11 px.

@@ -36,10 +36,15 @@ uniform sampler2D field;
 uniform sampler2D lut;
 uniform float line_px;
 uniform float line_shade;
+uniform float wall_reach;
+uniform vec2 uv_min, uv_max;
 out vec4 colour;
 void main() {
-  vec4 f = texture(field, uv);
-  float body = max(f.r, f.b) - 0.5;
+  // Clamped to the used texels' centres: beyond them the (larger) texture holds older frames.
+  vec4 f = texture(field, clamp(uv, uv_min, uv_max));
+  // Beside a wall the water reaches the wall line: the lattice leaves up to dr0 between the
+  // first fluid row and a sloping wall, where the kernel coverage alone would show a seam.
+  float body = max(f.r + wall_reach * f.a, f.b) - 0.5;
   float d = body / max(fwidth(body), 1e-5);
   float alpha = clamp(d + 0.5, 0.0, 1.0);
   if (alpha <= 0.0) discard;
@@ -109,8 +114,12 @@ void FluidLayer::draw(const FluidField& field, const ColormapLut& lut, int frame
   glUniform2f(program_->uniform("frame"), static_cast<float>(frame_width), static_cast<float>(frame_height));
   glUniform2f(program_->uniform("uv_scale"), static_cast<float>(field.width()) / capacity_w_,
               static_cast<float>(field.height()) / capacity_h_);
+  glUniform2f(program_->uniform("uv_min"), 0.5f / capacity_w_, 0.5f / capacity_h_);
+  glUniform2f(program_->uniform("uv_max"), (field.width() - 0.5f) / capacity_w_,
+              (field.height() - 0.5f) / capacity_h_);
   glUniform1f(program_->uniform("line_px"), line_px);
   glUniform1f(program_->uniform("line_shade"), kSurfaceLineShade);
+  glUniform1f(program_->uniform("wall_reach"), kWallReach);
 
   // Over the canvas: colour blended by alpha, the framebuffer's alpha left opaque.
   glEnable(GL_BLEND);

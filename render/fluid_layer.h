@@ -16,6 +16,9 @@ class ShaderProgram;
 
 /// The free-surface line: the water's own colour darkened to this fraction.
 inline constexpr float kSurfaceLineShade = 0.35f;
+/// Coverage added next to walls (FluidField's wall channel): water within about dr0 of a wall
+/// that has any kernel coverage (over 0.5 − this) is drawn up to it.
+inline constexpr float kWallReach = 0.3f;
 
 class FluidLayer {
  public:

@@ -202,8 +202,8 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
   }
   // The chart strip takes the bottom of the body, under the scene.
   Viewport strip_area;
-  if (charts) {
-    const float strip_h = chart_strip_height(body.height);
+  const float strip_h = charts ? chart_strip_height(body.height) : 0.0f;
+  if (strip_h > 0.0f) {
     strip_area = {body.x, body.y + body.height - strip_h, body.width, strip_h};
     body.height -= strip_h + bare_margin(h);
   }
@@ -277,7 +277,7 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
     }
     overlay->draw_footer(list, spec.range, colormap_lut(spec.colormap));
   }
-  if (charts) draw_chart_strip(m.imgui, list, *strip, snapshots.front()->time, strip_area, h);
+  if (strip_h > 0.0f) draw_chart_strip(m.imgui, list, *strip, snapshots.front()->time, strip_area, h);
   if (list) m.imgui.end_frame();
   m.gl.read(out);
 }

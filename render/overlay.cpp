@@ -102,8 +102,13 @@ Overlay::Overlay(ImguiLayer& imgui, int width, int height, const OverlayText& te
     const int rows = (n + probe_columns_ - 1) / probe_columns_;
     if (rows > max_rows) {
       const int shown = max_rows * probe_columns_ - 1;
-      cells.resize(static_cast<std::size_t>(shown));
-      cells.push_back(fmt::format("+{} more", n - shown));
+      if (shown > 0) {
+        cells.resize(static_cast<std::size_t>(shown));
+        cells.push_back(fmt::format("+{} more", n - shown));
+      } else {  // one cell: the first probe, and how many more there are
+        cells = {ellipsize(text.probes.front() + fmt::format("   +{} more", n - 1), usable)};
+        probe_columns_ = 1;
+      }
     }
     probe_cells_ = cells;
   }

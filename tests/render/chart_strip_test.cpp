@@ -83,5 +83,30 @@ TEST(ChartStrip, CursorMarksTheSnapshotTime) {
   EXPECT_EQ(vermilion_rows(0, strip_top - 6), 0);
 }
 
+TEST(ChartStrip, SmallFramesKeepTheSceneAndLeaveOutWhatDoesNotFit) {
+  // 320×180 with seven probes and a strip: the header keeps to one row of probes ("+6 more")
+  // and the strip is left out, so the domain's grey starts in the top third of the frame and
+  // no chart cursor is drawn.
+  solver::Snapshot s = testing::tank_snapshot();
+  s.probes.clear();
+  for (const char* name : {"g1", "g2", "g3", "toe", "face", "runup", "gate"}) s.probes.push_back({name, "eta", "m", 0.01});
+  RenderSpec spec = strip_spec();
+  spec.width = 320;
+  spec.height = 180;
+  const ChartStrip charts = strip();
+  Frame frame;
+  renderer().draw(s, spec, kInfo, frame, &charts);
+  int first_grey = -1;
+  for (int y = 0; y < frame.height && first_grey < 0; ++y)
+    if (frame.row(y)[4 * 160] == 236) first_grey = y;
+  EXPECT_GE(first_grey, 0);
+  EXPECT_LT(first_grey, 60);
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const std::uint8_t* p = frame.row(y) + 4 * x;
+      ASSERT_FALSE(p[0] > 180 && p[0] - p[2] > 100 && p[1] + 40 < p[0]) << "cursor at " << x << ", " << y;
+    }
+}
+
 }  // namespace
 }  // namespace overtop::render
