@@ -75,39 +75,35 @@ std::optional<render::Region> read_camera_view(JsonObject& output, const solver:
     box->max = {box->max[0] + m, box->max[1] + m};
     return box;
   };
-  std::optional<render::Region> region;
-  if (output.is_string("view")) {
-    return named(output, "view", output.string("view", ""));
-  } else {
-    JsonObject view = output.object("view");
-    if (view.has("target")) {
-      const bool is_name = view.is_string("target");
-      const std::string target = view.string("target", "");
-      margin = view.number("margin", margin);
-      if (!(margin >= 0.0)) view.add_problem("margin", "a number >= 0 (m)", fmt::format("{}", margin));
-      view.forbid("min", "a view takes either a \"target\" or \"min\" and \"max\"");
-      view.forbid("max", "a view takes either a \"target\" or \"min\" and \"max\"");
-      return is_name ? named(view, "target", target) : std::nullopt;
-    } else {
-      view.forbid("margin", "only a view with a \"target\" takes it");
-      const bool ok = view.require("min", "[x, y] (m), or a \"target\"") & view.require("max", "[x, y] (m)");
-      const Point lo = view.point("min", {0.0, 0.0}), hi = view.point("max", {1.0, 1.0});
-      if (!ok) return std::nullopt;
-      if (!(lo[0] < hi[0] && lo[1] < hi[1])) {
-        view.add_problem("max", "a point above and right of \"min\" (m)",
-                         fmt::format("[{}, {}] with min [{}, {}]", hi[0], hi[1], lo[0], lo[1]));
-        return std::nullopt;
-      }
-      region = render::Region{{static_cast<float>(lo[0]), static_cast<float>(lo[1])},
-                              {static_cast<float>(hi[0]), static_cast<float>(hi[1])}};
-      const bool overlaps = lo[0] < spec.domain.max.x() && hi[0] > spec.domain.min.x() &&
-                            lo[1] < spec.domain.max.y() && hi[1] > spec.domain.min.y();
-      if (!overlaps)
-        view.add_problem("min", "a region that overlaps the domain",
-                         fmt::format("[{}, {}] to [{}, {}]", lo[0], lo[1], hi[0], hi[1]));
-      return region;
-    }
+  if (output.is_string("view")) return named(output, "view", output.string("view", ""));
+  JsonObject view = output.object("view");
+  if (view.has("target")) {
+    const bool is_name = view.is_string("target");
+    const std::string target = view.string("target", "");
+    margin = view.number("margin", margin);
+    if (!(margin >= 0.0)) view.add_problem("margin", "a number >= 0 (m)", fmt::format("{}", margin));
+    view.forbid("min", "a view takes either a \"target\" or \"min\" and \"max\"");
+    view.forbid("max", "a view takes either a \"target\" or \"min\" and \"max\"");
+    return is_name ? named(view, "target", target) : std::nullopt;  // else string() said why
   }
+  view.forbid("margin", "only a view with a \"target\" takes it");
+  // Both looked up, so that a missing "max" is reported beside a missing "min".
+  const bool has_min = view.require("min", "[x, y] (m), or a \"target\"");
+  const bool has_max = view.require("max", "[x, y] (m)");
+  const Point lo = view.point("min", {0.0, 0.0}), hi = view.point("max", {1.0, 1.0});
+  if (!has_min || !has_max) return std::nullopt;
+  if (!(lo[0] < hi[0] && lo[1] < hi[1])) {
+    view.add_problem("max", "a point above and right of \"min\" (m)",
+                     fmt::format("[{}, {}] with min [{}, {}]", hi[0], hi[1], lo[0], lo[1]));
+    return std::nullopt;
+  }
+  const bool overlaps = lo[0] < spec.domain.max.x() && hi[0] > spec.domain.min.x() && lo[1] < spec.domain.max.y() &&
+                        hi[1] > spec.domain.min.y();
+  if (!overlaps)
+    view.add_problem("min", "a region that overlaps the domain",
+                     fmt::format("[{}, {}] to [{}, {}]", lo[0], lo[1], hi[0], hi[1]));
+  return render::Region{{static_cast<float>(lo[0]), static_cast<float>(lo[1])},
+                        {static_cast<float>(hi[0]), static_cast<float>(hi[1])}};
 }
 
 }  // namespace overtop::app
