@@ -42,6 +42,7 @@ Preset member_preset(const ComparePlan& plan, const CompareMember& m, const std:
     p.output.png = false;
   }
   p.output.vtk = false;  // VTK stays a per-run output (`overtop run`), as in the one-process compare
+  p.output.charts.clear();  // no chart strip in a tile, as in the one-process compare's frames
   // resolved.json says what the member's folder holds.
   nlohmann::json& out = p.resolved["output"];
   out["video"] = p.output.video;
@@ -49,6 +50,7 @@ Preset member_preset(const ComparePlan& plan, const CompareMember& m, const std:
   out["width"] = p.output.width;
   out["height"] = p.output.height;
   out["range"] = {p.output.render.range.min, p.output.render.range.max};
+  out["charts"] = nlohmann::json::array();
   return p;
 }
 

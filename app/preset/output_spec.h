@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "render/render_spec.h"
 
@@ -18,6 +19,13 @@ struct OutputSpec {
   bool video = true;
   bool png = false;
   bool vtk = false;
+  std::string title;    // overlay's first line; empty: case · scheme · surface viscosity
+  std::string caption;  // under the colour bar; default: the description's first clause
+  // The video's chart strip: each a probe's column, e.g. {"gate", "volume", "m3/m"}.
+  struct ChartSeries {
+    std::string probe, column, unit;
+  };
+  std::vector<ChartSeries> charts;
   // Simulated seconds between output instants.
   double interval() const { return playback / fps; }
 };

@@ -35,6 +35,7 @@ struct FrameJob {
   render::RenderSpec render;  // range resolved
   std::vector<render::OverlayInfo> overlays;  // one per queue, in queue order
   std::string video_name = "video.mp4";       // in run_dir
+  double duration = 0.0;                      // s, the time axis of the chart strip
   // Set: each queue's snapshot is drawn alone into its tile of this grid (compare members too
   // many to draw side by side); unset: all of them side by side.
   std::optional<render::FrameGrid> grid = std::nullopt;

@@ -52,6 +52,8 @@ render::OverlayInfo overlay_info(const Preset& preset, const std::string& label)
   info.scheme = solver::label_of(solver::kSchemeNames, preset.spec.solver.scheme);
   info.surface_viscosity = preset.spec.surface_viscosity.enabled;
   info.label = label;
+  info.title = preset.output.title;
+  info.caption = preset.output.caption;
   return info;
 }
 
@@ -159,7 +161,9 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   const OutputSpec& out = preset.output;
   if (out.video || out.png || out.vtk)
     renderer = std::make_unique<RenderThread>(
-        FrameJob{outcome.folder, out, resolve_render_spec(preset), {overlay_info(preset, options.label)}}, queue);
+        FrameJob{outcome.folder, out, resolve_render_spec(preset), {overlay_info(preset, options.label)}, "video.mp4",
+                 spec.duration},
+        queue);
 
   Progress progress(spec.duration, !options.quiet);
   const double interval = out.interval();
