@@ -182,7 +182,8 @@ TEST(CompareE2E, NineMembersAreTiledAndTooManyForTheFrameGetANote) {
   // Nine members do not fit side by side: a 3×3 grid of 426×240 tiles at 1280×720; at 640×360
   // a tile would be smaller than 320×180, so there is no compare.mp4 and the report says why.
   const fs::path dir = fresh_dir("compare_grid");
-  const std::vector<std::string> nine{"--nu-s", "0,1e-4,2e-4,3e-4,4e-4,5e-4,6e-4,7e-4,8e-4", "--set", "duration=0.1"};
+  const std::vector<std::string> nine{"--nu-s", "0,1e-4,2e-4,3e-4,4e-4,5e-4,6e-4,7e-4,8e-4",
+                                    "--set", "duration=0.1", "--set", "metrics.noise_window_start=0.05"};
   std::string out;
   std::vector<std::string> wide = tiny_still_water("compare", nine);
   wide.insert(wide.end(), {"--set", "output.width=1280", "--set", "output.height=720", "--out", "wide"});

@@ -20,22 +20,30 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kSource = OVERTOP_SOURCE_DIR;
-constexpr int kInstants = 31;  // t = 0 … 0.6 s every 0.02 s (fps 25, playback 0.5)
+constexpr int kInstants = 16;  // t = 0 … 0.3 s every 0.02 s (fps 25, playback 0.5)
 
-// The same CI-sized still water as compare_e2e_test.cpp.
+// The CI-sized still water of compare_e2e_test.cpp, half as long.
 std::vector<std::string> tiny_still_water(std::vector<std::string> extra) {
   std::vector<std::string> args{"compare", kSource + "/cases/still_water.json", "--quiet",
-                                "--set", "dr0=0.02", "--set", "duration=0.6",
+                                "--set", "dr0=0.02", "--set", "duration=0.3",
+                                "--set", "metrics.noise_window_start=0.1",
                                 "--set", "output.width=640", "--set", "output.height=360"};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
 
-std::string quoted(const std::string& s) { return "'" + s + "'"; }
+std::string quoted(const std::string& s) {
+  std::string q = "'";  // += rather than "'" + s: GCC 12 -Wrestrict false positive (bug 105329)
+  q += s;
+  q += "'";
+  return q;
+}
 
 // `mpirun -np ranks overtop ARGS` in `dir`; its exit code, its output in *output.
 int mpirun_overtop(int ranks, const std::vector<std::string>& args, const fs::path& dir, std::string* output) {
-  std::string cmd = "cd " + quoted(dir.string()) + " && mpirun --oversubscribe -np " + std::to_string(ranks);
+  // Unbound: a rank pinned to a core that other jobs on this machine keep busy runs several
+  // times slower (measured: 212 s bound against 29 s unbound, docs/performance.md).
+  std::string cmd = "cd " + quoted(dir.string()) + " && mpirun --oversubscribe --bind-to none -np " + std::to_string(ranks);
   if (geteuid() == 0) cmd += " --allow-run-as-root";
   cmd += " " + quoted(OVERTOP_BINARY);
   for (const std::string& a : args) cmd += " " + quoted(a);
