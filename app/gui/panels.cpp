@@ -94,9 +94,10 @@ void GuiPanels::case_panel(double fps) {
   ImGui::SameLine();
   if (ImGui::Button("Open") || enter) state_.open(preset_path_.data());
   const GuiSolverStatus st = state_.status();
-  if (const Preset* p = state_.preset())
+  if (const Preset* p = state_.preset()) {
     const std::string title = fmt::format("{} · {}", p->spec.name, solver::label_of(solver::kSchemeNames, state_.edits().scheme));
     ImGui::TextUnformatted(title.c_str());
+  }
   ImGui::Text("%s   t = %.3f / %.2f s", phase_name(st.phase), state_.shown_time(), st.duration);
   const GuiFrame* shown = state_.shown();
   if (shown && !shown->samples.empty()) {
