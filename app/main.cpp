@@ -17,6 +17,7 @@
 #endif
 #include "app/run/interrupt.h"
 #include "app/preset/preset_loader.h"
+#include "app/run/profile_table.h"
 #include "app/run/run_case.h"
 #include "app/run/run_folder.h"
 
@@ -81,6 +82,7 @@ int run_preset(const std::string& file, const std::vector<std::string>& sets, co
   if (!options.quiet || outcome.status != RunStatus::Completed)
     std::cerr << "overtop: " << status_name(outcome.status) << (outcome.message.empty() ? "" : ": ")
               << outcome.message << "; results in " << outcome.folder.string() << "\n";
+  if (options.profile) std::cout << format_profile_table(outcome.profile) << std::flush;
   return exit_code(outcome.status);
 }
 
@@ -160,6 +162,7 @@ int main(int argc, char** argv) {
   run->add_option("--set", sets, "Override a preset value: key.path=value (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 256));
   run->add_flag("--quiet", options.quiet, "No progress line");
+  run->add_flag("--profile", options.profile, "Print wall seconds per solver stage at the end (also in summary.json)");
 
   CLI::App* check = app.add_subcommand("check", "Validate presets; print every problem; run nothing");
   std::vector<std::string> check_files;

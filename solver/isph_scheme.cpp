@@ -1,7 +1,6 @@
 #include "isph_scheme.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -9,8 +8,10 @@
 #include "particle_shifting.h"
 #include "piston_paddle.h"
 #include "structure.h"
+#include "surface_viscosity.h"
 #include "time_step_control.h"
 #include "viscous_term.h"
+#include "wall_boundary.h"
 #include "wall_normal.h"
 
 namespace overtop::solver {
@@ -24,12 +25,6 @@ constexpr NeighbourLists kLists = NeighbourLists::Build;
 // pressure through ctx.eos. A sound speed this large makes that ρ0 to 1e-9 at any coastal
 // pressure, so walls carry the same ρ0 as the fluid.
 constexpr Real kIncompressibleSoundSpeed = 1.0e5;  // m/s
-
-using Clock = std::chrono::steady_clock;
-
-Real seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<Real>(Clock::now() - t0).count();
-}
 
 }  // namespace
 
@@ -67,21 +62,22 @@ void IsphScheme::update_output_fields(State& state) {
   solver::update_output_fields(state.particles, grid_, ctx_, viscosity_);
 }
 
-StepReport IsphScheme::step(State& state) {
-  const auto t_step = Clock::now();
+StepReport IsphScheme::step(State& state, StepProfile& profile) {
   Particles& p = state.particles;
-  if (!incompressible_) {
+  if (!incompressible_) {  // once, on the first step
     make_incompressible(p);
     incompressible_ = true;
   }
-  sort_particles(p, grid_, bounds_, kLists);  // permutes p.pressure too: the warm start follows the sort
-  pressure_ = Eigen::Map<const Eigen::VectorXd>(p.pressure.data(), static_cast<Eigen::Index>(p.size()));
-  update_viscosity_fields(p, grid_, ctx_, viscosity_);
-  const Real dt = next_dt(p);
-  mark_free_surface(p);
-  predict_velocity(p, dt);
-  move_to_intermediate(p, dt);
-  const PoissonSolveReport solve = solve_pressure(p, dt);
+  profile.time(Stage::NeighbourSearch, [&] { find_neighbours(p); });
+  profile.time(Stage::WallExtrapolation, [&] { extrapolate_wall_state(p, grid_, ctx_); });
+  profile.time(Stage::KernelSumSps, [&] { compute_kernel_sum_and_sps(p, grid_, ctx_, viscosity_); });
+  profile.time(Stage::SurfaceViscosity, [&] { apply_surface_viscosity(p, viscosity_); });
+  const Real dt = profile.time(Stage::TimeStep, [&] { return next_dt(p); });
+  profile.time(Stage::FreeSurface, [&] { mark_free_surface(p); });
+  profile.time(Stage::ViscousPrediction, [&] { predict_velocity(p, dt); });
+  profile.time(Stage::Integration, [&] { move_to_intermediate(p, dt); });
+  profile.time(Stage::PoissonAssembly, [&] { assemble_poisson(p, dt); });
+  const PoissonSolveReport solve = profile.time(Stage::PoissonSolve, [&] { return solve_poisson(); });
 
   StepReport report;
   report.dt = dt;
@@ -99,16 +95,24 @@ StepReport IsphScheme::step(State& state) {
     report.message = o.str();
     return report;
   }
-  correct_velocity(p, dt);
-  move_to_end_of_step(p, dt);
-  if (solver_.shifting.enabled && solver_.shifting.coefficient > 0.0) shift_particles(p, dt);
+  profile.time(Stage::PressureCorrection, [&] {
+    store_pressure(p);
+    correct_velocity(p, dt);
+  });
+  profile.time(Stage::Integration, [&] { move_to_end_of_step(p, dt); });
+  if (solver_.shifting.enabled && solver_.shifting.coefficient > 0.0)
+    profile.time(Stage::Shifting, [&] { shift_particles(p, dt); });
 
   state.time += dt;
   state.last_dt = dt;
   ++state.step;
-  profile_.total += seconds_since(t_step);
-  ++profile_.steps;
   return report;
+}
+
+// Sorting permutes p.pressure too: the warm start of the Poisson solve follows the sort.
+void IsphScheme::find_neighbours(Particles& p) {
+  sort_particles(p, grid_, bounds_, kLists);
+  pressure_ = Eigen::Map<const Eigen::VectorXd>(p.pressure.data(), static_cast<Eigen::Index>(p.size()));
 }
 
 // dt = min(C h/U_max, 0.25 sqrt(h/|g|), 0.125 h²/ν_max, dt_max): no sound speed, so U_max includes
@@ -200,20 +204,19 @@ void IsphScheme::move_to_intermediate(Particles& p, Real dt) {
   }
 }
 
-PoissonSolveReport IsphScheme::solve_pressure(Particles& p, Real dt) {
-  const auto t0 = Clock::now();
+void IsphScheme::assemble_poisson(const Particles& p, Real dt) {
   compute_poisson_source(p, grid_, ctx_, solver_.ppe, dt, lambda_ref_, source_);
   wall_condition_.normal.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     wall_condition_.normal[i] = wall_normal_by_id_[static_cast<std::size_t>(p.id[i])];
   wall_condition_.dt = dt;
   assemble_pressure_poisson(p, grid_, ctx_, free_surface_, surface_condition_, wall_condition_, source_, system_);
-  profile_.assembly += seconds_since(t0);
-  const PoissonSolveReport report = poisson_solver_.solve(system_, pressure_);
-  profile_.solve += report.seconds;
-  if (report.converged)
-    for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = pressure_[static_cast<Eigen::Index>(i)];
-  return report;
+}
+
+PoissonSolveReport IsphScheme::solve_poisson() { return poisson_solver_.solve(system_, pressure_); }
+
+void IsphScheme::store_pressure(Particles& p) const {
+  for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = pressure_[static_cast<Eigen::Index>(i)];
 }
 
 // u^{n+1} = u* − dt ∇p/ρ with Lind et al.'s (2012) difference form ∇p_i = Σ_j V_j (p_j − p_i) ∇_iW_ij

@@ -14,22 +14,16 @@
 
 namespace overtop::solver {
 
-// Accumulated wall-clock seconds per stage since construction (for the benchmark; not physics).
-struct IsphProfile {
-  Real assembly = 0.0;  // Poisson source and matrix
-  Real solve = 0.0;     // BiCGSTAB, preconditioner included
-  Real total = 0.0;     // whole steps
-  std::int64_t steps = 0;
-};
-
 class IsphScheme final : public Scheme {
  public:
   IsphScheme(const CaseSpec& spec, const State& initial);
-  StepReport step(State& state) override;
+  // The stage list: neighbour search, wall extrapolation, kernel sum + SPS, surface viscosity,
+  // time step, free surface, viscous prediction, move, Poisson assembly and solve, pressure
+  // correction, move, shifting.
+  StepReport step(State& state, StepProfile& profile) override;
   void update_output_fields(State& state) override;
 
   const SphContext& context() const { return ctx_; }
-  const IsphProfile& profile() const { return profile_; }
 
  private:
   void make_incompressible(Particles& p) const;
@@ -37,7 +31,10 @@ class IsphScheme final : public Scheme {
   void mark_free_surface(const Particles& p);
   void predict_velocity(Particles& p, Real dt);
   void move_to_intermediate(Particles& p, Real dt);
-  PoissonSolveReport solve_pressure(Particles& p, Real dt);
+  void find_neighbours(Particles& p);
+  void assemble_poisson(const Particles& p, Real dt);
+  PoissonSolveReport solve_poisson();
+  void store_pressure(Particles& p) const;
   void correct_velocity(Particles& p, Real dt);
   void move_to_end_of_step(Particles& p, Real dt);
   void shift_particles(Particles& p, Real dt);
@@ -63,7 +60,6 @@ class IsphScheme final : public Scheme {
   std::vector<Vec2> wall_normal_by_id_;  // walls are rigid: computed once, looked up by id
   WallCondition wall_condition_;
   Eigen::VectorXd pressure_;
-  IsphProfile profile_;
 };
 
 }  // namespace overtop::solver

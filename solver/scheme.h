@@ -4,6 +4,7 @@
 
 #include "spec.h"
 #include "state.h"
+#include "step_profile.h"
 #include "step_report.h"
 
 namespace overtop::solver {
@@ -11,8 +12,9 @@ namespace overtop::solver {
 class Scheme {
  public:
   virtual ~Scheme() = default;
-  // Advances state by one adaptive step; state.time and state.step move on.
-  virtual StepReport step(State& state) = 0;
+  // Advances state by one adaptive step; state.time and state.step move on. Each stage's wall
+  // time goes into `profile`.
+  virtual StepReport step(State& state, StepProfile& profile) = 0;
   // Brings the output-only fields (update_output_fields) up to the current positions. It sorts
   // the particles as the next step would, so the steps that follow are the same as without it.
   virtual void update_output_fields(State& state) = 0;

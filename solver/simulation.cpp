@@ -1,5 +1,7 @@
 #include "simulation.h"
 
+#include <chrono>
+
 #include "case_builder.h"
 #include "damping_zone.h"
 #include "probes/wave_gauge.h"
@@ -48,15 +50,27 @@ void Simulation::move_paddle() {
 
 Simulation::~Simulation() = default;
 
+// One step as its stages: paddle, the scheme's own list, damping zone, probes, integrity check.
 StepReport Simulation::step() {
-  if (paddle_) move_paddle();
-  StepReport report = scheme_->step(state_);
+  const auto t0 = std::chrono::steady_clock::now();
+  StepReport report = step_stages();
+  profile_.step_seconds += std::chrono::duration<Real>(std::chrono::steady_clock::now() - t0).count();
+  ++profile_.steps;
+  return report;
+}
+
+StepReport Simulation::step_stages() {
+  if (paddle_) profile_.time(Stage::Paddle, [&] { move_paddle(); });
+  StepReport report = scheme_->step(state_, profile_);
   if (report.ok() && spec_.damping_zone.enabled)
-    apply_damping_zone(state_.particles, spec_.damping_zone, state_.last_dt);
+    profile_.time(Stage::DampingZone,
+                  [&] { apply_damping_zone(state_.particles, spec_.damping_zone, state_.last_dt); });
   if (!integrity_) integrity_ = std::make_unique<IntegrityCheck>(spec_, state_.last_dt);
   if (!report.ok()) return report;
-  for (auto& probe : probes_) probe->observe(state_);
-  StepReport checked = integrity_->check(state_);
+  profile_.time(Stage::Probes, [&] {
+    for (auto& probe : probes_) probe->observe(state_);
+  });
+  StepReport checked = profile_.time(Stage::IntegrityCheck, [&] { return integrity_->check(state_); });
   if (!checked.ok()) return checked;
   return report;
 }
@@ -73,7 +87,7 @@ StepReport Simulation::advance_to(Real t, const std::atomic<bool>* stop) {
     if (!report.ok()) return report;
   }
   // Outputs are read where advance_to stops; a failed state may hold NaN, so it is left as it is.
-  scheme_->update_output_fields(state_);
+  profile_.time(Stage::OutputFields, [&] { scheme_->update_output_fields(state_); });
   return report;
 }
 

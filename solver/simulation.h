@@ -12,6 +12,7 @@
 #include "sph_context.h"
 #include "spec.h"
 #include "state.h"
+#include "step_profile.h"
 
 namespace overtop::solver {
 
@@ -54,6 +55,8 @@ class Simulation {
   // One row per probe, in probes() order.
   std::vector<std::vector<Real>> sample_probes();
   FlowDiagnostics diagnostics() const;
+  /// Wall seconds per stage over every step so far (both schemes; step_profile.h).
+  const StepProfile& profile() const { return profile_; }
   void fill_snapshot(Snapshot& out) const;
 
  private:
@@ -64,6 +67,7 @@ class Simulation {
   std::unique_ptr<Scheme> scheme_;
   std::unique_ptr<IntegrityCheck> integrity_;
   std::vector<std::unique_ptr<Probe>> probes_;
+  StepProfile profile_;
 
   // Wavemaker hooks, outside the schemes so that WCSPH and ISPH share them: before each step the
   // paddle's particles are put where the face is at the step's mid-time (estimated from the last
@@ -71,6 +75,7 @@ class Simulation {
   // prescribed_velocity (continuity, Adami) and prescribed_acceleration (Adami's g − a_w); after
   // each step the damping zone relaxes the fluid velocity.
   void move_paddle();
+  StepReport step_stages();  // step() without its own timing
   std::unique_ptr<PistonPaddle> paddle_;
   std::vector<Vec2> paddle_rest_;  // rest position by particle id (paddle particles only)
   PaddleMotion paddle_now_;

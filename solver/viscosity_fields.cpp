@@ -2,7 +2,6 @@
 
 #include "neighbour_sums.h"
 #include "surface_viscosity.h"
-#include "wall_boundary.h"
 
 namespace overtop::solver {
 
@@ -16,9 +15,8 @@ ViscositySettings make_viscosity_settings(const CaseSpec& spec) {
   return s;
 }
 
-void update_viscosity_fields(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
-                             const ViscositySettings& settings) {
-  extrapolate_wall_state(p, grid, ctx);
+void compute_kernel_sum_and_sps(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
+                                const ViscositySettings& settings) {
   // Without SPS ν_T stays 0 from the initial state; the vorticity waits for an output.
   if (settings.surface_each_step && settings.cs > 0.0)
     compute_neighbour_sums<true, true>(p, grid, ctx, settings.cs);
@@ -26,6 +24,9 @@ void update_viscosity_fields(Particles& p, const NeighborGrid& grid, const SphCo
     compute_kernel_sum(p, grid, ctx);
   else if (settings.cs > 0.0)
     compute_sps_turbulence(p, grid, ctx, settings.cs);
+}
+
+void apply_surface_viscosity(Particles& p, const ViscositySettings& settings) {
   apply_surface_viscosity(p, settings.surface, settings.nu_s, settings.nu_water);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// The per-particle stages both schemes run before their forces: wall extrapolation, free-surface
-// detection, SPS eddy viscosity and surface viscosity, giving ν_E on every fluid particle.
+// The settings of the viscosity stages both schemes run before their forces (after the wall
+// extrapolation, whose ghost velocities the SPS gradient reads): the kernel sum and SPS velocity
+// gradient in one neighbour loop, then surface viscosity, giving ν_E on every fluid particle.
 #include "sph_context.h"
 
 namespace overtop::solver {
@@ -17,8 +18,13 @@ struct ViscositySettings {
 
 ViscositySettings make_viscosity_settings(const CaseSpec& spec);
 
-void update_viscosity_fields(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
-                             const ViscositySettings& settings);
+// The kernel sum (when a step reads the free surface) and ν_T (with SPS), in one neighbour loop
+// when both are on. Reads the walls' extrapolated velocities: extrapolate_wall_state comes first.
+void compute_kernel_sum_and_sps(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
+                                const ViscositySettings& settings);
+
+// ν_E = ν_w + ν_T + w ν_S on every fluid particle, from the fields above (surface_viscosity.h).
+void apply_surface_viscosity(Particles& p, const ViscositySettings& settings);
 
 // The fields only outputs read, for the state as it is now, when the steps skipped them: the
 // kernel sum, surface weight and neighbour count without a per-step surface, the vorticity

@@ -1,11 +1,14 @@
 #include "wcsph_scheme.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "artificial_viscosity.h"
 #include "density_diffusion.h"
 #include "pressure_gradient.h"
+#include "surface_viscosity.h"
 #include "viscous_term.h"
+#include "wall_boundary.h"
 
 namespace overtop::solver {
 
@@ -34,25 +37,43 @@ WcsphScheme::WcsphScheme(const CaseSpec& spec, const State& initial)
     if (is_fluid(p.kind[i])) surface_y_ = std::max(surface_y_, p.position[i][1] + 0.5 * spec.dr0);
 }
 
-FlowExtremes WcsphScheme::evaluate(Particles& p) {
+StepReport WcsphScheme::step(State& state, StepProfile& profile) {
+  Particles& p = state.particles;
+  evaluate(p, true, profile);
+  const Real dt = profile.time(Stage::TimeStep, [&] { return next_dt(p); });
+  if (solver_.integrator == IntegratorKind::Verlet) {
+    const bool euler = state.step % std::max(1, solver_.verlet_euler_every) == 0;
+    profile.time(Stage::Integration, [&] { verlet_update(p, dt, euler); });
+  } else {
+    profile.time(Stage::Integration, [&] { predict_half_step(p, dt); });
+    evaluate(p, false, profile);
+    profile.time(Stage::Integration, [&] { correct_half_step(p, dt); });
+  }
+  state.time += dt;
+  state.last_dt = dt;
+  ++state.step;
+  StepReport report;
+  report.dt = dt;
+  return report;
+}
+
+void WcsphScheme::evaluate(Particles& p, bool step_start, StepProfile& profile) {
+  profile.time(Stage::NeighbourSearch, [&] { find_neighbours(p, step_start); });
+  profile.time(Stage::EquationOfState, [&] { compute_pressure(p); });
+  profile.time(Stage::WallExtrapolation, [&] { extrapolate_wall_state(p, grid_, ctx_); });
+  profile.time(Stage::KernelSumSps, [&] { compute_kernel_sum_and_sps(p, grid_, ctx_, viscosity_); });
+  profile.time(Stage::SurfaceViscosity, [&] { apply_surface_viscosity(p, viscosity_); });
+  profile.time(Stage::Rates, [&] { compute_rates(p); });
+}
+
+// Tait pressure of the fluid; the walls get theirs from the wall extrapolation.
+void WcsphScheme::compute_pressure(Particles& p) const {
   const Index n = static_cast<Index>(p.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (is_fluid(p.kind[ui])) p.pressure[ui] = ctx_.eos.pressure(p.density[ui]);
   }
-  update_viscosity_fields(p, grid_, ctx_, viscosity_);
-  compute_rates(p);
-
-  // Serial reductions: the same answer whatever the thread count.
-  FlowExtremes f;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!is_fluid(p.kind[i])) continue;
-    f.max_speed = std::max(f.max_speed, p.velocity[i].norm());
-    f.max_acceleration = std::max(f.max_acceleration, p.acceleration[i].norm());
-    f.max_viscosity = std::max(f.max_viscosity, p.nu_effective[i]);
-  }
-  return f;
 }
 
 void WcsphScheme::compute_rates(Particles& p) {
@@ -133,38 +154,44 @@ void WcsphScheme::compute_rates(Particles& p) {
 // A rebuild cost a fifth of a wave step; the fastest particle sets how many steps one lasts (on
 // the 1 cm Grilli run, 27 at the median and 5 at the least). An evaluation visits the same pairs
 // as with lists rebuilt every step, perhaps in another order. The cell walk needs current bins:
-// those runs sort every step.
-void WcsphScheme::refresh_neighbours(Particles& p) {
-  if (lists_ == NeighbourLists::Build && grid_.lists_cover(p.position, ctx_.kernel.support())) return;
+// those runs sort at the start of every step, and the mid-point walks the same bins.
+void WcsphScheme::find_neighbours(Particles& p, bool step_start) {
+  if (lists_ == NeighbourLists::Build) {
+    if (grid_.lists_cover(p.position, ctx_.kernel.support())) return;
+  } else if (!step_start) {
+    return;
+  }
   sort_particles(p, grid_, bounds_, lists_);
 }
 
 void WcsphScheme::update_output_fields(State& state) {
   if (!has_output_only_fields(viscosity_)) return;
-  refresh_neighbours(state.particles);
+  find_neighbours(state.particles, true);
   solver::update_output_fields(state.particles, grid_, ctx_, viscosity_);
 }
 
-Real WcsphScheme::next_dt(const FlowExtremes& f) const {
+// Maxima are exact whatever the order, so the reduction gives the same dt on any thread count.
+Real WcsphScheme::next_dt(const Particles& p) const {
+  const Index n = static_cast<Index>(p.size());
+  Real max_speed2 = 0.0, max_acceleration2 = 0.0, max_viscosity = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : max_speed2, max_acceleration2, max_viscosity)
+  for (Index i = 0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    if (!is_fluid(p.kind[ui])) continue;
+    max_speed2 = std::max(max_speed2, p.velocity[ui].squaredNorm());
+    max_acceleration2 = std::max(max_acceleration2, p.acceleration[ui].squaredNorm());
+    max_viscosity = std::max(max_viscosity, p.nu_effective[ui]);
+  }
+  FlowExtremes f;
+  f.max_speed = std::sqrt(max_speed2);
+  f.max_acceleration = std::sqrt(max_acceleration2);
+  f.max_viscosity = max_viscosity;
   return stable_time_step(f, ctx_.kernel.h(), ctx_.eos.c0(), solver_.cfl, solver_.dt_max);
-}
-
-StepReport WcsphScheme::step(State& state) {
-  if (solver_.integrator == IntegratorKind::Verlet)
-    verlet_step(state);
-  else
-    symplectic_step(state);
-  StepReport report;
-  report.dt = state.last_dt;
-  return report;
 }
 
 // Symplectic position Verlet (Leimkuhler; as DualSPHysics): half-step predictor, forces at the
 // mid-point, then the corrector. Two force evaluations per step.
-void WcsphScheme::symplectic_step(State& state) {
-  Particles& p = state.particles;
-  refresh_neighbours(p);
-  const Real dt = next_dt(evaluate(p));
+void WcsphScheme::predict_half_step(Particles& p, Real dt) const {
   const Index n = static_cast<Index>(p.size());
   const Real half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
@@ -178,8 +205,11 @@ void WcsphScheme::symplectic_step(State& state) {
     p.velocity[ui] += half * p.acceleration[ui];
     p.density[ui] += half * p.density_rate[ui];
   }
-  if (lists_ == NeighbourLists::Build) refresh_neighbours(p);
-  evaluate(p);
+}
+
+void WcsphScheme::correct_half_step(Particles& p, Real dt) const {
+  const Index n = static_cast<Index>(p.size());
+  const Real half = 0.5 * dt;
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
@@ -189,18 +219,11 @@ void WcsphScheme::symplectic_step(State& state) {
     const Real eps = -p.density_rate[ui] / p.density[ui] * dt;
     p.density[ui] = p.density0[ui] * (2.0 - eps) / (2.0 + eps);
   }
-  state.time += dt;
-  state.last_dt = dt;
-  ++state.step;
 }
 
 // Verlet (Monaghan 1994): one force evaluation per step, leapfrogging over the previous values,
 // with a plain Euler step every `verlet_euler_every` steps to keep the two sequences together.
-void WcsphScheme::verlet_step(State& state) {
-  Particles& p = state.particles;
-  refresh_neighbours(p);
-  const Real dt = next_dt(evaluate(p));
-  const bool euler = state.step % std::max(1, solver_.verlet_euler_every) == 0;
+void WcsphScheme::verlet_update(Particles& p, Real dt, bool euler) const {
   const Index n = static_cast<Index>(p.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
@@ -219,9 +242,6 @@ void WcsphScheme::verlet_step(State& state) {
     p.velocity0[ui] = v;
     p.density0[ui] = rho;
   }
-  state.time += dt;
-  state.last_dt = dt;
-  ++state.step;
 }
 
 }  // namespace overtop::solver

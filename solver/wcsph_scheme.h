@@ -14,20 +14,25 @@ namespace overtop::solver {
 class WcsphScheme final : public Scheme {
  public:
   WcsphScheme(const CaseSpec& spec, const State& initial);
-  StepReport step(State& state) override;
+  // The stage list: evaluate → time step → integration (symplectic: predictor, evaluate again at
+  // the mid-point, corrector; Verlet: one update).
+  StepReport step(State& state, StepProfile& profile) override;
   void update_output_fields(State& state) override;
 
   const SphContext& context() const { return ctx_; }
 
  private:
+  // Everything that depends on the current positions, one stage per line: neighbour search,
+  // equation of state, wall extrapolation, kernel sum + SPS, surface viscosity, rates.
+  void evaluate(Particles& p, bool step_start, StepProfile& profile);
   // Sorts and bins the particles (and rebuilds the lists) unless the lists still cover the pairs.
-  void refresh_neighbours(Particles& p);
-  // Everything that depends on the current positions: fields, then dρ/dt and du/dt.
-  FlowExtremes evaluate(Particles& p);
+  void find_neighbours(Particles& p, bool step_start);
+  void compute_pressure(Particles& p) const;
   void compute_rates(Particles& p);
-  Real next_dt(const FlowExtremes& f) const;
-  void symplectic_step(State& state);
-  void verlet_step(State& state);
+  Real next_dt(const Particles& p) const;
+  void predict_half_step(Particles& p, Real dt) const;
+  void correct_half_step(Particles& p, Real dt) const;
+  void verlet_update(Particles& p, Real dt, bool euler) const;
 
   SolverSpec solver_;
   SphContext ctx_;

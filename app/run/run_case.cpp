@@ -7,6 +7,7 @@
 
 #include "app/run/interrupt.h"
 #include "app/report/overtopping_report.h"
+#include "app/run/profile_table.h"
 #include "app/run/progress.h"
 #include "app/run/render_thread.h"
 #include "app/run/run_folder.h"
@@ -126,6 +127,7 @@ void CaseRun::write_summary(int frames, double wall) const {
                                   {"nu_s_m2_per_s", sim_->surface_viscosity()}};
   summary["sound_speed_m_per_s"] = sim_->context().eos.c0();
   summary["frames"] = frames;
+  summary["stage_seconds"] = stage_seconds_json(sim_->profile());
   nlohmann::json metrics = recorder_->metrics();
   // Overtopping gates: measured q and volume per wave beside the empirical formulas; the first
   // gate's two numbers also go into metrics, where compare's tables and charts read them.
@@ -195,6 +197,7 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   }
   outcome.status = run.status();
   outcome.message = run.message();
+  outcome.profile = sim.profile();
   run.write_summary(outcome.frames, seconds_since(wall_start));
   return outcome;
 }

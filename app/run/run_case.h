@@ -22,6 +22,7 @@ struct RunOptions {
   std::optional<std::filesystem::path> out;     // --out
   bool overwrite = false;
   bool quiet = false;
+  bool profile = false;                         // --profile: print the stage table at the end
   std::string label;                            // overlay label (compare members)
 };
 
@@ -32,6 +33,7 @@ struct RunOutcome {
   RunStatus status = RunStatus::Failed;
   std::string message;  // why it failed or stopped
   int frames = 0;
+  solver::StepProfile profile;  // wall s per stage (summary.json's stage_seconds)
 };
 
 const char* status_name(RunStatus s);  // "completed" | "interrupted" | "failed" (summary.json)

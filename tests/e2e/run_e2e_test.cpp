@@ -59,7 +59,7 @@ TEST(RunE2E, WritesEveryFileOfTheRunFolder) {
 
   const auto summary = read_json(run / "summary.json");
   for (const char* key : {"case", "scheme", "particles", "steps", "sim_time_s", "wall_time_s",
-                          "particle_steps_per_s", "status", "metrics"})
+                          "particle_steps_per_s", "status", "metrics", "stage_seconds"})
     EXPECT_TRUE(summary.contains(key)) << key;
   EXPECT_EQ(summary["status"], "completed");
   EXPECT_EQ(summary["case"], "dam_break");
@@ -102,6 +102,23 @@ TEST(RunE2E, VtkOutputLoadsWithVtkReaders) {
   const std::string cmd = python + " " + kSource + "/tests/e2e/vtk_e2e_check.py " + (dir / "run").string() +
                           " " + std::to_string(particles) + " > " + (dir / "check.log").string() + " 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0) << read_text(dir / "check.log");
+}
+
+// --profile prints the stage table to stdout at the end; summary.json holds the same stages.
+TEST(RunE2E, ProfilePrintsTheStagesOfSummaryJson) {
+  const fs::path dir = fresh_dir("e2e_profile");
+  std::string out;
+  ASSERT_EQ(run_overtop(tiny_dam_break({"--out", "run", "--profile", "--set", "output.video=false"}), dir, &out), 0) << out;
+  const auto stages = read_json(dir / "run" / "summary.json")["stage_seconds"];
+  ASSERT_TRUE(stages.is_object());
+  EXPECT_GE(stages.size(), 8u);
+  EXPECT_NE(out.find("stage profile"), std::string::npos) << out;
+  for (const auto& [name, seconds] : stages.items()) {
+    EXPECT_GE(seconds.get<double>(), 0.0) << name;
+    EXPECT_NE(out.find("\n" + name + " "), std::string::npos) << name << " not in\n" << out;
+  }
+  ASSERT_EQ(run_overtop(tiny_dam_break({"--out", "plain", "--set", "output.video=false"}), dir, &out), 0) << out;
+  EXPECT_EQ(out.find("stage profile"), std::string::npos) << out;
 }
 
 TEST(RunE2E, OneAndTwoThreadsGiveByteIdenticalCsvs) {

@@ -1,4 +1,4 @@
-// The one-loop pass that update_viscosity_fields runs when both the kernel sum and SPS are on
+// The one-loop pass that compute_kernel_sum_and_sps runs when both the kernel sum and SPS are on
 // gives exactly the fields of the two separate passes, on a disturbed block of water against a
 // bed and a side wall.
 #include <gtest/gtest.h>
@@ -60,7 +60,8 @@ void expect_same_fields(NeighbourLists lists) {
   const ViscositySettings settings = make_viscosity_settings(fused.spec);
   ASSERT_TRUE(settings.surface_each_step);
   ASSERT_GT(settings.cs, 0.0);
-  update_viscosity_fields(fused.state.particles, fused.grid, ctx, settings);
+  extrapolate_wall_state(fused.state.particles, fused.grid, ctx);
+  compute_kernel_sum_and_sps(fused.state.particles, fused.grid, ctx, settings);
 
   Particles& q = apart.state.particles;
   extrapolate_wall_state(q, apart.grid, ctx);
