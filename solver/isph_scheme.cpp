@@ -154,7 +154,7 @@ void IsphScheme::predict_velocity(Particles& p, Real dt) {
   const bool artificial = solver_.viscosity == ViscosityModel::Artificial;
   const Real h = ctx_.kernel.h();
   force_acceleration_.resize(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) {
@@ -197,7 +197,7 @@ void IsphScheme::predict_velocity(Particles& p, Real dt) {
 // r* = r^n + dt u*: the Poisson equation is set up where the predicted flow would take the fluid.
 void IsphScheme::move_to_intermediate(Particles& p, Real dt) {
   const Index n = static_cast<Index>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (is_fluid(p.kind[ui])) p.position[ui] = p.position0[ui] + dt * p.velocity[ui];

@@ -11,7 +11,7 @@ template <bool kKernelSum, bool kSps>
 void compute_neighbour_sums(Particles& p, const NeighborGrid& grid, const SphContext& ctx, Real cs) {
   const Index n = static_cast<Index>(p.size());
   const Real l2 = (cs * ctx.dr0) * (cs * ctx.dr0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) {

@@ -8,7 +8,7 @@ void compute_particle_shift(const Particles& p, const NeighborGrid& grid, const 
   const Index n = static_cast<Index>(p.size());
   const Real h = ctx.kernel.h();
   shift.assign(p.size(), Vec2::Zero());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) continue;

@@ -14,9 +14,9 @@ struct GridBounds {
 GridBounds grid_bounds(const Particles& p, const Vec2& domain_min, const Vec2& domain_max, Real support);
 
 // Building the lists costs one walk over the 3×3 cells plus the writes; walking the cells costs
-// one per neighbour loop. WCSPH builds them only when a step has four loops or more (symplectic
-// with SPS or surface viscosity); ISPH has about seven and always builds them. Both visit the
-// same neighbours in the same order.
+// one per neighbour loop. Both schemes build them (WCSPH keeps them over steps while they cover
+// every pair); the cell walk is kept for the tests that check the two visit the same neighbours
+// in the same order.
 enum class NeighbourLists { Build, None };
 
 // With NeighbourLists::Build, also builds the grid's neighbour lists with radius bounds.cell.

@@ -32,7 +32,7 @@ void compute_poisson_source(const Particles& p, const NeighborGrid& grid, const 
                    : spec.source == PpeSource::DensityInvariant ? 1.0
                                                                 : spec.mix;
   const Real w0 = ctx.kernel.value(0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) continue;
@@ -218,7 +218,7 @@ void assemble_pressure_poisson(const Particles& p, const NeighborGrid& grid, con
 
   // Pass 1: entries per row. The (−1, value) record only patches the diagonal; it is not an entry.
   std::vector<int> count(p.size() + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     int c = 0;
     poisson_row(rows, i, [&c](Index col, Real) { c += col >= 0; });
@@ -233,7 +233,7 @@ void assemble_pressure_poisson(const Particles& p, const NeighborGrid& grid, con
   std::copy(count.begin(), count.end(), outer);
 
   // Pass 2: each row writes its own slice [outer[i], outer[i+1]).
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     int k = outer[i];
     int diagonal_slot = -1;

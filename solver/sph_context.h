@@ -24,6 +24,13 @@ inline SphContext make_context(const CaseSpec& spec) {
                     spec.gravity, spec.dr0, 0.01 * h * h, kernel.support() * kernel.support()};
 }
 
+// Chunk of the neighbour passes' `schedule(dynamic, kNeighbourChunk)`. Their work per particle
+// varies: a fluid pass skips the walls, which the cell sort puts together (the bed under the
+// first rows), and surface particles have fewer neighbours, so a static split left one thread
+// idle while the other finished. Each particle's sums are still made by one thread in neighbour
+// order, so any schedule gives the same bits.
+inline constexpr int kNeighbourChunk = 128;
+
 // Calls f(j, r_ij, |r_ij|) for each particle j ≠ i inside the kernel support of i: from the
 // grid's lists when this step built them, else from its cells. Both give the same j in the same
 // order (cells row by row, particles in index order), so the schemes' sums do not depend on it.

@@ -6,7 +6,7 @@ namespace overtop::solver {
 
 void extrapolate_wall_state(Particles& p, const NeighborGrid& grid, const SphContext& ctx) {
   const Index n = static_cast<Index>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (is_fluid(p.kind[ui])) continue;

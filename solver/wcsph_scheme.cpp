@@ -13,16 +13,12 @@
 namespace overtop::solver {
 
 namespace {
-// Measured with overtop_bench on one thread, when building the lists took two cell walks:
-// with 2 or 3 neighbour loops a step (Verlet, artificial or laminar + SPS) walking the cells is
-// 9-24 % faster; with 6 (symplectic + SPS) the lists are 7 % faster at h = 1.3 dr0 and 19 % on
-// the h = 2 dr0 wave presets. With one-walk lists and two threads the two are even.
-NeighbourLists neighbour_lists_for(const SolverSpec& solver, const ViscositySettings& viscosity) {
-  const int evaluations = solver.integrator == IntegratorKind::Verlet ? 1 : 2;
-  // Wall extrapolation and the rates; the kernel sum and SPS share one more.
-  const int loops = 2 + ((viscosity.surface_each_step || viscosity.cs > 0.0) ? 1 : 0);
-  return evaluations * loops >= 4 ? NeighbourLists::Build : NeighbourLists::None;
-}
+// Lists for every WCSPH step, since they are kept over steps (find_neighbours). Walking the cells
+// paid for the Verlet runs (two neighbour loops a step) only while the lists were rebuilt every
+// step: with them kept, `overtop run cases/dam_break_1m.json --set duration=0.02 --threads 1` took
+// 3.36 s of CPU against 4.86 s walking the cells (the neighbour search 0.1 against 1.05 ms a
+// step, the rates 7.8 against 10.1 ms: a walk tries 3.5 candidates per neighbour).
+constexpr NeighbourLists kLists = NeighbourLists::Build;
 }  // namespace
 
 WcsphScheme::WcsphScheme(const CaseSpec& spec, const State& initial)
@@ -30,7 +26,6 @@ WcsphScheme::WcsphScheme(const CaseSpec& spec, const State& initial)
       ctx_(make_context(spec)),
       viscosity_(make_viscosity_settings(spec)),
       bounds_(grid_bounds(initial.particles, spec.domain.min, spec.domain.max, ctx_.kernel.support())),
-      lists_(neighbour_lists_for(spec.solver, viscosity_)),
       surface_y_(spec.domain.min[1]) {
   const Particles& p = initial.particles;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -39,14 +34,14 @@ WcsphScheme::WcsphScheme(const CaseSpec& spec, const State& initial)
 
 StepReport WcsphScheme::step(State& state, StepProfile& profile) {
   Particles& p = state.particles;
-  evaluate(p, true, profile);
+  evaluate(p, profile);
   const Real dt = profile.time(Stage::TimeStep, [&] { return next_dt(p); });
   if (solver_.integrator == IntegratorKind::Verlet) {
     const bool euler = state.step % std::max(1, solver_.verlet_euler_every) == 0;
     profile.time(Stage::Integration, [&] { verlet_update(p, dt, euler); });
   } else {
     profile.time(Stage::Integration, [&] { predict_half_step(p, dt); });
-    evaluate(p, false, profile);
+    evaluate(p, profile);
     profile.time(Stage::Integration, [&] { correct_half_step(p, dt); });
   }
   state.time += dt;
@@ -57,8 +52,8 @@ StepReport WcsphScheme::step(State& state, StepProfile& profile) {
   return report;
 }
 
-void WcsphScheme::evaluate(Particles& p, bool step_start, StepProfile& profile) {
-  profile.time(Stage::NeighbourSearch, [&] { find_neighbours(p, step_start); });
+void WcsphScheme::evaluate(Particles& p, StepProfile& profile) {
+  profile.time(Stage::NeighbourSearch, [&] { find_neighbours(p); });
   profile.time(Stage::EquationOfState, [&] { compute_pressure(p); });
   profile.time(Stage::WallExtrapolation, [&] { extrapolate_wall_state(p, grid_, ctx_); });
   profile.time(Stage::KernelSumSps, [&] { compute_kernel_sum_and_sps(p, grid_, ctx_, viscosity_); });
@@ -76,35 +71,41 @@ void WcsphScheme::compute_pressure(Particles& p) const {
   }
 }
 
+// The pair loop is compiled once per viscosity model and density-diffusion switch, so that
+// neither choice is a branch inside it.
 void WcsphScheme::compute_rates(Particles& p) {
+  const bool diffusion = solver_.density_diffusion.enabled && solver_.density_diffusion.delta > 0.0;
+  const bool artificial = solver_.viscosity == ViscosityModel::Artificial;
+  if (artificial && diffusion) compute_rates_for<true, true>(p);
+  else if (artificial) compute_rates_for<true, false>(p);
+  else if (diffusion) compute_rates_for<false, true>(p);
+  else compute_rates_for<false, false>(p);
+}
+
+template <bool kArtificial, bool kDiffusion>
+void WcsphScheme::compute_rates_for(Particles& p) {
   const Index n = static_cast<Index>(p.size());
   const Real h = ctx_.kernel.h();
   const Real c0 = ctx_.eos.c0();
-  const bool diffusion = solver_.density_diffusion.enabled && solver_.density_diffusion.delta > 0.0;
   const Real delta_h_c0 = solver_.density_diffusion.delta * h * c0;
-  const bool artificial = solver_.viscosity == ViscosityModel::Artificial;
   const Real g = ctx_.gravity.norm();
   const Real rho0 = ctx_.eos.rho0();
 
-  // Per-particle factors of the pair terms, once per evaluation instead of once per pair.
+  // Per-particle factors of the pair terms, once per evaluation instead of once per pair. The
+  // hydrostatic density (a pow) only for the fluid: diffusion acts between fluid particles.
   p_over_rho2_.resize(p.size());
   volume_.resize(p.size());
+  rho_hydro_.resize(p.size());
 #pragma omp parallel for schedule(static)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     p_over_rho2_[ui] = p.pressure[ui] / (p.density[ui] * p.density[ui]);
     volume_[ui] = p.mass[ui] / p.density[ui];
-  }
-  rho_hydro_.resize(p.size());
-  if (diffusion) {
-#pragma omp parallel for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-      const auto ui = static_cast<std::size_t>(i);
+    if (kDiffusion && is_fluid(p.kind[ui]))
       rho_hydro_[ui] = ctx_.eos.density(rho0 * g * (surface_y_ - p.position[ui][1]));
-    }
   }
 
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(p.kind[ui])) {
@@ -129,17 +130,18 @@ void WcsphScheme::compute_rates(Particles& p) {
       const Real rhoj = p.density[uj];
       // Walls: their own motion for continuity, the mirrored (no-slip) velocity for viscosity.
       const Vec2 vj_wall = fluid_j ? p.velocity[uj] : p.prescribed_velocity[uj];
-      const Vec2 vj_visc = fluid_j ? p.velocity[uj] : p.wall_velocity[uj];
 
       drho += mj * (vi - vj_wall).dot(grad_w);
-      if (diffusion && fluid_j)
-        drho += density_diffusion_rate(delta_h_c0, rhoi, rhoj, rho_hydro_[ui], rho_hydro_[uj],
-                                       volume_[uj], r2, ctx_.eta2, F);
+      if constexpr (kDiffusion)
+        if (fluid_j)
+          drho += density_diffusion_rate(delta_h_c0, rhoi, rhoj, rho_hydro_[ui], rho_hydro_[uj],
+                                         volume_[uj], r2, ctx_.eta2, F);
       acc += pressure_acceleration(mj, pi_rho2, p_over_rho2_[uj], grad_w);
-      if (artificial) {
+      if constexpr (kArtificial) {
         acc += artificial_viscosity_acceleration(mj, solver_.alpha, c0, h, 0.5 * (rhoi + rhoj), rij,
                                                  r2, ctx_.eta2, vi - vj_wall, grad_w);
       } else {
+        const Vec2 vj_visc = fluid_j ? p.velocity[uj] : p.wall_velocity[uj];
         const PairViscosities mu = pair_viscosities(fluid_j, mui, mui_wall, rhoi, rhoj, p.nu_effective[uj]);
         acc += viscous_acceleration(mj, mu.mu_i, rhoi, mu.mu_j, rhoj, r2, ctx_.eta2, F, vi - vj_visc);
       }
@@ -149,24 +151,19 @@ void WcsphScheme::compute_rates(Particles& p) {
   }
 }
 
-// With lists, the particles are sorted and the lists rebuilt only when they may miss a pair
+// The particles are sorted and the lists rebuilt only when the lists may miss a pair
 // (NeighborGrid::lists_cover), checked before each evaluation, the symplectic mid-point included.
 // A rebuild cost a fifth of a wave step; the fastest particle sets how many steps one lasts (on
 // the 1 cm Grilli run, 27 at the median and 5 at the least). An evaluation visits the same pairs
-// as with lists rebuilt every step, perhaps in another order. The cell walk needs current bins:
-// those runs sort at the start of every step, and the mid-point walks the same bins.
-void WcsphScheme::find_neighbours(Particles& p, bool step_start) {
-  if (lists_ == NeighbourLists::Build) {
-    if (grid_.lists_cover(p.position, ctx_.kernel.support())) return;
-  } else if (!step_start) {
-    return;
-  }
-  sort_particles(p, grid_, bounds_, lists_);
+// as with lists rebuilt every step, perhaps in another order.
+void WcsphScheme::find_neighbours(Particles& p) {
+  if (grid_.lists_cover(p.position, ctx_.kernel.support())) return;
+  sort_particles(p, grid_, bounds_, kLists);
 }
 
 void WcsphScheme::update_output_fields(State& state) {
   if (!has_output_only_fields(viscosity_)) return;
-  find_neighbours(state.particles, true);
+  find_neighbours(state.particles);
   solver::update_output_fields(state.particles, grid_, ctx_, viscosity_);
 }
 

@@ -24,11 +24,13 @@ class WcsphScheme final : public Scheme {
  private:
   // Everything that depends on the current positions, one stage per line: neighbour search,
   // equation of state, wall extrapolation, kernel sum + SPS, surface viscosity, rates.
-  void evaluate(Particles& p, bool step_start, StepProfile& profile);
+  void evaluate(Particles& p, StepProfile& profile);
   // Sorts and bins the particles (and rebuilds the lists) unless the lists still cover the pairs.
-  void find_neighbours(Particles& p, bool step_start);
+  void find_neighbours(Particles& p);
   void compute_pressure(Particles& p) const;
   void compute_rates(Particles& p);
+  template <bool kArtificial, bool kDiffusion>
+  void compute_rates_for(Particles& p);
   Real next_dt(const Particles& p) const;
   void predict_half_step(Particles& p, Real dt) const;
   void correct_half_step(Particles& p, Real dt) const;
@@ -39,7 +41,6 @@ class WcsphScheme final : public Scheme {
   ViscositySettings viscosity_;
   NeighborGrid grid_;
   GridBounds bounds_;
-  NeighbourLists lists_;        // see neighbour_lists_for in the .cpp
   Real surface_y_;              // reference height of the hydrostatic density (Fourtakas)
   std::vector<Real> rho_hydro_;    // scratch: hydrostatic density at each particle's height
   std::vector<Real> p_over_rho2_;  // scratch: p/ρ²
