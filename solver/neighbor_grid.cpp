@@ -1,7 +1,5 @@
 #include "neighbor_grid.h"
 
-#include <omp.h>
-
 namespace overtop::solver {
 
 std::vector<Index> NeighborGrid::build(const std::vector<Vec2>& positions, const Vec2& lo,
@@ -33,33 +31,28 @@ void NeighborGrid::build_lists(const std::vector<Vec2>& x, Real radius) {
   const Index n = static_cast<Index>(x.size());
   const Real r2 = radius * radius;
   list_start_.assign(x.size() + 1, 0);
-  // One walk over the cells: each thread appends the lists of its own block of particles to its
-  // own buffer, and the buffers are then joined in thread order. A static schedule gives the
-  // blocks to the threads in that order, so the lists are the same whatever the thread count.
-  // (Counting first and filling after cost a second walk, a tenth of a wave step.)
-#pragma omp parallel
-  {
-#pragma omp single
-    thread_lists_.resize(static_cast<std::size_t>(omp_get_num_threads()));
-    std::vector<Index>& mine = thread_lists_[static_cast<std::size_t>(omp_get_thread_num())];
-    mine.clear();
-    Index first = n;
-#pragma omp for schedule(static)
-    for (Index i = 0; i < n; ++i) {
-      first = std::min(first, i);
-      const std::size_t before = mine.size();
-      const Vec2 xi = x[static_cast<std::size_t>(i)];
-      for_each_candidate(xi, [&](Index j) {
-        if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) mine.push_back(j);
-      });
-      list_start_[static_cast<std::size_t>(i) + 1] = static_cast<std::uint32_t>(mine.size() - before);
-    }
-#pragma omp single
-    {
-      for (std::size_t i = 0; i < x.size(); ++i) list_start_[i + 1] += list_start_[i];
-      list_.resize(list_start_.back());
-    }
-    if (first < n) std::copy(mine.begin(), mine.end(), list_.begin() + list_start_[static_cast<std::size_t>(first)]);
+  // Two walks over the cells: count, then fill each particle's own slice of one exactly sized
+  // array. One walk into per-thread buffers joined afterwards saved a walk (a tenth of a wave
+  // step when the lists were rebuilt every step) but held the lists twice over, with the buffers'
+  // growth slack: 676 B per particle on dam_break_1m against 527 B now (docs/performance.md). Kept over steps, the
+  // lists are rebuilt every 5 to 30 steps, so the second walk costs a few per cent of a step at
+  // most. Every particle writes only its own entries: any schedule gives the same lists.
+#pragma omp parallel for schedule(dynamic, kListChunk)
+  for (Index i = 0; i < n; ++i) {
+    const Vec2 xi = x[static_cast<std::size_t>(i)];
+    std::uint32_t c = 0;
+    for_each_candidate(xi, [&](Index j) { c += j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2; });
+    list_start_[static_cast<std::size_t>(i) + 1] = c;
+  }
+  for (std::size_t i = 0; i < x.size(); ++i) list_start_[i + 1] += list_start_[i];
+  list_.resize(list_start_.back());
+#pragma omp parallel for schedule(dynamic, kListChunk)
+  for (Index i = 0; i < n; ++i) {
+    const Vec2 xi = x[static_cast<std::size_t>(i)];
+    std::uint32_t k = list_start_[static_cast<std::size_t>(i)];
+    for_each_candidate(xi, [&](Index j) {
+      if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) list_[k++] = j;
+    });
   }
   listed_at_ = x;
   list_radius_ = radius;

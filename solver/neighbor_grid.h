@@ -13,6 +13,7 @@ namespace overtop::solver {
 
 class NeighborGrid {
  public:
+  static constexpr int kListChunk = 256;  // particles per OpenMP chunk in build_lists
   // Builds cells over [lo, hi] and returns the order that sorts `positions` by cell
   // (stable, so equal inputs give equal orders whatever the thread count). The neighbour
   // queries below are valid once the caller has permuted the particles by that order.
@@ -71,7 +72,6 @@ class NeighborGrid {
   std::vector<Index> list_;
   std::vector<Vec2> listed_at_;  // the positions the lists were built for
   Real list_radius_ = 0.0;
-  std::vector<std::vector<Index>> thread_lists_;  // build_lists' per-thread buffers, kept for reuse
   bool has_lists_ = false;
 };
 
