@@ -9,10 +9,30 @@ std::vector<Index> NeighborGrid::build(const std::vector<Vec2>& positions, const
   has_lists_ = false;
   cell_ = cell_size;
   lo_ = lo;
-  nx_ = std::max(1, static_cast<int>(std::ceil((hi[0] - lo[0]) / cell_)));
-  ny_ = std::max(1, static_cast<int>(std::ceil((hi[1] - lo[1]) / cell_)));
-  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  // The lattice is the one over [lo, hi] (counted in doubles: a huge domain must not overflow an
+  // int), but only the cells from the particles' first to their last are stored: a small tank in
+  // a large domain costs what the tank needs. The cells and their row-major order are the same
+  // as over the whole lattice, so the sort, and every result, is too.
+  full_[0] = std::max(1.0, std::ceil((hi[0] - lo[0]) / cell_));
+  full_[1] = std::max(1.0, std::ceil((hi[1] - lo[1]) / cell_));
+  offset_[0] = offset_[1] = 0.0;
+  nx_ = ny_ = 1;
   const std::size_t n = positions.size();
+  if (n > 0) {
+    double first[2] = {full_[0], full_[1]}, last[2] = {0.0, 0.0};
+    for (const Vec2& x : positions)
+      for (int d = 0; d < 2; ++d) {
+        const double c = lattice_cell(x[d], d);
+        first[d] = std::min(first[d], c);
+        last[d] = std::max(last[d], c);
+      }
+    constexpr double kMaxCellsPerSide = 1 << 30;  // beyond, the edge cells take the rest (still exact)
+    offset_[0] = first[0];
+    offset_[1] = first[1];
+    nx_ = static_cast<int>(std::min(last[0] - first[0] + 1.0, kMaxCellsPerSide));
+    ny_ = static_cast<int>(std::min(last[1] - first[1] + 1.0, kMaxCellsPerSide));
+  }
+  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
 
   cell_index_.resize(n);
   cell_start_.assign(cells + 1, 0);

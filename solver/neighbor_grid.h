@@ -38,6 +38,8 @@ class NeighborGrid {
   }
 
   Real cell_size() const { return cell_; }
+  // Cells stored: those between the particles' first and last, not the whole [lo, hi].
+  std::size_t stored_cells() const { return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_); }
 
   // Verlet-style lists: for each (sorted) particle, the particles within `radius`, in the
   // candidate order above. Built with a radius a little larger than the support, so the lists
@@ -56,13 +58,21 @@ class NeighborGrid {
   }
 
  private:
-  int cell_x(Real x) const { return std::clamp(static_cast<int>(std::floor((x - lo_[0]) / cell_)), 0, nx_ - 1); }
-  int cell_y(Real y) const { return std::clamp(static_cast<int>(std::floor((y - lo_[1]) / cell_)), 0, ny_ - 1); }
+  // The cell of coordinate v along axis d in the whole [lo, hi] lattice, clamped to it (a
+  // non-finite v to its first cell), then among the stored cells.
+  double lattice_cell(Real v, int d) const {
+    const double c = std::floor((v - lo_[d]) / cell_);
+    return c >= 0.0 ? std::min(c, full_[d] - 1.0) : 0.0;
+  }
+  int cell_x(Real x) const { return static_cast<int>(std::clamp(lattice_cell(x, 0) - offset_[0], 0.0, double(nx_ - 1))); }
+  int cell_y(Real y) const { return static_cast<int>(std::clamp(lattice_cell(y, 1) - offset_[1], 0.0, double(ny_ - 1))); }
   int cell_of(const Vec2& x) const { return cell_y(x[1]) * nx_ + cell_x(x[0]); }
 
   Vec2 lo_ = Vec2::Zero();
   Real cell_ = 1.0;
-  int nx_ = 1, ny_ = 1;
+  double full_[2] = {1.0, 1.0};    // cells of the whole lattice along x and y
+  double offset_[2] = {0.0, 0.0};  // the first stored cell along x and y
+  int nx_ = 1, ny_ = 1;            // cells stored: from the particles' first to their last
   std::vector<Index> cell_start_;  // size nx*ny + 1
   std::vector<int> cell_index_;
   // size n + 1. 32 bits: at most 5e6 particles (spec_check's kMaxParticles) with a few dozen

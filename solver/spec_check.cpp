@@ -300,6 +300,13 @@ class Checker {
   }
 
   bool check_domain() {
+    // The renderer and the snapshots hold positions as float32 (overflow past 3.4e38 m): a
+    // domain past kMaxCoordinate is a typo and would crash drawing rather than run.
+    if (!(spec_.domain.min.cwiseAbs().maxCoeff() <= kMaxCoordinate && spec_.domain.max.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      add("/domain", "min and max within +-" + fmt::format("{:g}", kMaxCoordinate) + " m",
+          "min " + point(spec_.domain.min) + ", max " + point(spec_.domain.max));
+      return false;
+    }
     if ((spec_.domain.min.array() < spec_.domain.max.array()).all()) return true;
     add("/domain", "min < max in x and y (m)",
         "min " + point(spec_.domain.min) + ", max " + point(spec_.domain.max));

@@ -27,6 +27,8 @@ inline constexpr double kBytesPerParticle = 400.0;
 inline constexpr double kMaxSoundSpeed = 1.0e5;
 /// Densities accepted for rho0 (kg/m^3): anything outside is a typo, not a liquid.
 inline constexpr double kMinDensity = 1.0, kMaxDensity = 1.0e5;
+/// Largest |coordinate| of the domain accepted (m): 1000 km holds any flume or coast.
+inline constexpr double kMaxCoordinate = 1.0e6;
 /// Largest |gravity| accepted (m/s^2): a hundred Earths covers any centrifuge.
 inline constexpr double kMaxGravity = 1.0e3;
 

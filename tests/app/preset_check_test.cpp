@@ -231,5 +231,13 @@ TEST(PresetCheck, InputThatWouldBlowUpAtTheFirstStepIsRefused) {
             "-1e+300]\n");
 }
 
+TEST(PresetCheck, ADomainPastAThousandKilometresIsRefused) {
+  for (double far : {2e6, 1e40, 1e300})
+    EXPECT_EQ(problems({{"domain", {{"min", {-0.05, -0.05}}, {"max", {far, 0.45}}}}}),
+              "cases/x.json: /domain: expected min and max within +-1e+06 m, found min [-0.05, -0.05], max [" +
+                  fmt::format("{}", far) + ", 0.45]\n");
+  EXPECT_TRUE(load_patched({{"domain", {{"min", {-0.05, -0.05}}, {"max", {1000.0, 0.45}}}}}).ok());
+}
+
 }  // namespace
 }  // namespace overtop::app

@@ -164,3 +164,38 @@ TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
   grid.build(built, bounds.lo, bounds.hi, bounds.cell);
   EXPECT_FALSE(grid.lists_cover(built, support));
 }
+
+// A small tank in a large domain: the grid stores the cells the particles span, not the domain's
+// (a 0.5 m tank in a 1 km domain took ~12 GB), and sorts exactly as over the whole lattice.
+TEST(NeighborGrid, StoresOnlyTheCellsTheParticlesSpanAndSortsAsTheWholeLattice) {
+  const Particles p = random_fluid(3000, 11);
+  const Real cell = 0.03;
+  for (const Real half : {1.0, 1000.0, 1e40}) {
+    NeighborGrid grid;
+    const Vec2 lo(-half, -half), hi(half, half);
+    const std::vector<Index> order = grid.build(p.position, lo, hi, cell);
+    EXPECT_LE(grid.stored_cells(), static_cast<std::size_t>(18 * 10)) << half;  // 0.5 x 0.25 m in 3 cm cells
+    // Row-major over the whole lattice, stable: what the grid gave before it was cropped.
+    std::vector<Index> expected(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) expected[i] = static_cast<Index>(i);
+    auto key = [&](Index i) {
+      const Vec2& x = p.position[static_cast<std::size_t>(i)];
+      return std::pair{std::floor((x[1] - lo[1]) / cell), std::floor((x[0] - lo[0]) / cell)};
+    };
+    std::stable_sort(expected.begin(), expected.end(), [&](Index a, Index b) { return key(a) < key(b); });
+    if (half < 1e6) {  // at 1e40 one cell is wider than the tank
+      EXPECT_EQ(order, expected) << half;
+    }
+    std::vector<Vec2> sorted(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) sorted[i] = p.position[static_cast<std::size_t>(order[i])];
+    grid.build(sorted, lo, hi, cell);
+    std::size_t pairs = 0, brute = 0;
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
+      grid.for_each_candidate(sorted[i], [&](Index j) {
+        pairs += j != static_cast<Index>(i) && (sorted[static_cast<std::size_t>(j)] - sorted[i]).norm() < cell;
+      });
+      for (std::size_t j = 0; j < sorted.size(); ++j) brute += j != i && (sorted[j] - sorted[i]).norm() < cell;
+    }
+    EXPECT_EQ(pairs, brute) << half;
+  }
+}
