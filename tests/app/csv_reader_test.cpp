@@ -82,15 +82,17 @@ TEST(CsvReader, TakesWhatSpreadsheetsAndWindowsWrite) {
 }
 
 TEST(CsvReader, RefusesFilesPastTheSizeLimitAndUnreadableOnes) {
-  // /dev/zero never ends: reading must stop at the limit, not fill memory.
+  // /dev/zero never ends: reading must stop at the limit (the default 64 MiB or one given), not
+  // fill memory.
+  EXPECT_EQ(kMaxCsvBytes, 64u << 20);
   const auto start = std::chrono::steady_clock::now();
   try {
-    read_csv_columns("/dev/zero");
+    read_csv_columns("/dev/zero", 1u << 20);
     ADD_FAILURE() << "read /dev/zero";
   } catch (const CsvError& e) {
-    EXPECT_EQ(std::string(e.what()), "/dev/zero: expected a file of at most 67108864 bytes, found a larger one");
+    EXPECT_EQ(std::string(e.what()), "/dev/zero: expected a file of at most 1048576 bytes, found a larger one");
   }
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
 
   const fs::path dir = scratch();
   const fs::path big = write(dir / "big.csv", "t,v\n0,1\n1,2\n");

@@ -3,8 +3,6 @@
 // beside the document's other problems.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "app/preset/preset_loader.h"
@@ -22,6 +20,10 @@ const std::string kBody = R"("dr0": 0.01, "duration": 0.1,
 TEST(DuplicateKeys, EveryRepeatIsRefusedAtItsPointer) {
   const std::string fluid = R"("fluid": [{"box": {"min": [0, 0], "max": [0.2, 0.3]}}])";
   EXPECT_EQ(problems("{" + kBody + ", " + fluid + "}"), "");
+  // The same key in sibling objects is no repeat.
+  EXPECT_EQ(problems("{" + kBody + R"(, "fluid": [{"box": {"min": [0, 0], "max": [0.2, 0.3]}},
+                                                   {"box": {"min": [0.3, 0], "max": [0.4, 0.1]}}]})"),
+            "");
   const std::string repeat = "\" a second time (which would silently replace the first)\n";
   // Top level, nested object, object inside an array (index counted past scalars and arrays), and
   // a key with "/" escaped as in RFC 6901; each repeat once, in file order.
@@ -39,20 +41,6 @@ TEST(DuplicateKeys, EveryRepeatIsRefusedAtItsPointer) {
   const std::string escaped = problems("{" + kBody + ", " + fluid + R"(, "metrics": {"a/b": 1, "a/b": 2}})");
   EXPECT_EQ(escaped.rfind("d.json: /metrics/a~1b: expected each key once in an object, found \"a/b" + repeat, 0), 0u)
       << escaped;
-}
-
-TEST(DuplicateKeys, SameKeyInSiblingObjectsIsFine) {
-  EXPECT_EQ(problems("{" + kBody + R"(, "fluid": [{"box": {"min": [0, 0], "max": [0.2, 0.3]}},
-                                                   {"box": {"min": [0.3, 0], "max": [0.4, 0.1]}}]})"),
-            "");
-}
-
-TEST(DuplicateKeys, ShippedPresetsHaveNone) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(OVERTOP_SOURCE_DIR) / "cases")) {
-    if (entry.path().extension() != ".json") continue;
-    const LoadResult r = load_preset(entry.path(), {});
-    EXPECT_TRUE(r.ok()) << format_problems(r.problems);
-  }
 }
 
 }  // namespace

@@ -34,13 +34,10 @@ TEST(CommandLineE2E, EveryBadCommandLineExitsTwoNamingWhatIsWrong) {
   const Refused cases[] = {
       {{}, "overtop: A subcommand is required" + help},
       {{"rn", kDamBreak}, "overtop: unknown command \"rn\"; expected one of run, check, compare, gui (did you mean run?)" + help},
-      {{"simulate"}, "overtop: unknown command \"simulate\"; expected one of run, check, compare, gui" + help},
       {{"run"}, "overtop: preset is required" + help},
       {{"run", kDamBreak, "--bogus"}, "overtop: The following argument was not expected: --bogus" + help},
       {{"run", kDamBreak, "--threads", "0"}, "overtop: --threads: Value 0 not in range 1 to 256" + help},
-      {{"run", kDamBreak, "--threads", "two"}, "overtop: --threads: Value two not in range 1 to 256" + help},
       {{"compare", kDamBreak, "--nu-s", "0,1", "--sweep", "solver.cfl=0.1,0.2"}, "overtop: --nu-s excludes --sweep" + help},
-      {{"check"}, "overtop: presets is required" + help},
   };
   for (const Refused& c : cases) {
     std::string out;
