@@ -540,6 +540,26 @@ void fit_windows_to_duration(const std::string& file, double file_duration, cons
   }
 }
 
+// resolved.json lives in the run folder, not beside the preset: the data files it names (probe
+// references, a paddle file) are written there as absolute paths, so that it loads back as a preset.
+void absolute_data_paths(const Preset& preset, json& resolved) {
+  auto absolute = [](const std::filesystem::path& p) {
+    std::error_code ec;
+    const std::filesystem::path a = std::filesystem::absolute(p, ec);
+    return (ec ? p : a).lexically_normal().string();
+  };
+  for (const ProbeReference& r : preset.references)
+    for (std::size_t i = 0; i < preset.spec.probes.size(); ++i)
+      if (preset.spec.probes[i].name == r.probe)
+        resolved["probes"][i]["reference"]["file"] = absolute(r.file);
+  const solver::WaveSpec& w = preset.spec.waves;
+  if (w.type == solver::WaveType::File && !w.file.empty()) {
+    std::filesystem::path p(w.file);
+    if (p.is_relative()) p = preset.source.parent_path() / p;
+    resolved["waves"]["file"] = absolute(p);
+  }
+}
+
 }  // namespace
 
 LoadResult load_preset_text(std::string_view text, const std::string& file,
@@ -597,6 +617,7 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
     result.warnings = std::move(window_warnings);
     for (const solver::SpecProblem& w : solver::fill_warnings(preset.spec))
       result.warnings.push_back({file, w.path, w.expected, w.found});
+    absolute_data_paths(preset, resolved);
     preset.resolved = std::move(resolved);
     result.preset = std::move(preset);
   }

@@ -97,5 +97,20 @@ TEST(ProbeReference, ProbeChartDrawsTheReferenceAsMarkersBesideTheRuns) {
   EXPECT_EQ(it->spec.series[1].xs, r.times);
 }
 
+// A run folder's resolved.json loads back as a preset, wherever it is: its data files are absolute.
+TEST(ProbeReference, ResolvedJsonLoadsBackFromTheRunFolder) {
+  const LoadResult first = load_preset(kSource / "cases/dam_break.json", {});
+  ASSERT_TRUE(first.ok()) << format_problems(first.problems);
+  const std::string file = first.preset->resolved["probes"][0]["reference"]["file"].get<std::string>();
+  EXPECT_TRUE(fs::path(file).is_absolute()) << file;
+  EXPECT_TRUE(fs::exists(file)) << file;
+  const fs::path dir = fs::path(OVERTOP_TEST_OUTPUT_DIR) / "probe_reference_resolved";
+  fs::create_directories(dir);
+  std::ofstream(dir / "resolved.json") << first.preset->resolved.dump(2);
+  const LoadResult again = load_preset(dir / "resolved.json", {});
+  ASSERT_TRUE(again.ok()) << format_problems(again.problems);
+  EXPECT_EQ(again.preset->references.at(0).times, first.preset->references.at(0).times);
+}
+
 }  // namespace
 }  // namespace overtop::app
