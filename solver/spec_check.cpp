@@ -440,7 +440,15 @@ class Checker {
   // there, and two blocks over the same lattice points would give the water there double mass.
   void check_fluid_particles() {
     const std::vector<std::vector<Vec2>> blocks = fluid_points_by_block(spec_);
-    PointIndex earlier(spec_.dr0);
+    auto extent = [&](const std::vector<Vec2>& points) {
+      Bounds b = bounds(points);
+      b.lo.array() -= 0.5 * spec_.dr0;
+      b.hi.array() += 0.5 * spec_.dr0;
+      return b;
+    };
+    auto inside = [](const Vec2& x, const Bounds& b) {
+      return (x.array() >= b.lo.array()).all() && (x.array() <= b.hi.array()).all();
+    };
     for (std::size_t i = 0; i < blocks.size(); ++i) {
       const Block block = to_block(spec_.fluid[i], index_path("/fluid", i));
       if (blocks[i].empty()) {
@@ -452,15 +460,26 @@ class Checker {
                 fmt::format("{:.4g}", b.hi.y() - b.lo.y()) + " m)");
         continue;
       }
-      for (const Vec2& x : blocks[i])
-        if (const std::optional<std::size_t> j = earlier.owner_near(x)) {
-          add(block.path,
-              "a block that does not overlap /fluid/" + std::to_string(*j) +
-                  " (particles closer than dr0/2 to another's double the water's mass there)",
-              "the particle " + point(x) + " on one of that block's");
-          break;
-        }
-      for (const Vec2& x : blocks[i]) earlier.add(x, i);
+      // Only where the two blocks' extents meet are points indexed: one block (most cases) or
+      // blocks side by side cost no index at all.
+      const Bounds mine = extent(blocks[i]);
+      for (std::size_t j = 0; j < i; ++j) {
+        if (blocks[j].empty()) continue;
+        const Bounds theirs = extent(blocks[j]);
+        const Bounds common{mine.lo.cwiseMax(theirs.lo), mine.hi.cwiseMin(theirs.hi)};
+        if (!(common.lo.array() <= common.hi.array()).all()) continue;
+        PointIndex earlier(spec_.dr0);
+        for (const Vec2& x : blocks[j])
+          if (inside(x, common)) earlier.add(x, j);
+        const auto clash = std::find_if(blocks[i].begin(), blocks[i].end(),
+                                        [&](const Vec2& x) { return inside(x, common) && earlier.owner_near(x); });
+        if (clash == blocks[i].end()) continue;
+        add(block.path,
+            "a block that does not overlap /fluid/" + std::to_string(j) +
+                " (particles closer than dr0/2 to another's double the water's mass there)",
+            "the particle " + point(*clash) + " on one of that block's");
+        break;
+      }
     }
   }
 
