@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "render/libav_handles.h"
+
 extern "C" {
 #include <libavcodec/avcodec.h>
 #include <libavformat/avformat.h>
@@ -18,28 +20,17 @@ extern "C" {
 namespace overtop::render {
 namespace {
 
-std::string av_error_text(int code) {
-  char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
-  return text;
-}
+using libav::CodecContextDeleter;
+using libav::FrameDeleter;
+using libav::PacketDeleter;
+using libav::SwsDeleter;
+
+std::string av_error_text(int code) { return libav::error_text(code); }
 
 [[noreturn]] void fail(const std::string& what, int code) {
   throw std::runtime_error(what + ": " + av_error_text(code));
 }
 
-struct CodecContextDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
-struct SwsDeleter {
-  void operator()(SwsContext* s) const { sws_freeContext(s); }
-};
 // Closes the file (if it was opened) before freeing the muxer.
 struct FormatContextDeleter {
   void operator()(AVFormatContext* f) const {

@@ -3,36 +3,18 @@
 #include <stdexcept>
 #include <utility>
 
-extern "C" {
-#include <libavcodec/avcodec.h>
-#include <libavformat/avformat.h>
-#include <libavutil/error.h>
-#include <libswscale/swscale.h>
-}
+#include "render/libav_handles.h"
 
 namespace overtop::render {
 namespace {
 
-std::string av_error_text(int code) {
-  char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
-  return text;
-}
+using libav::CodecContextDeleter;
+using libav::FrameDeleter;
+using libav::PacketDeleter;
+using libav::SwsDeleter;
 
 struct InputDeleter {
   void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
-};
-struct CodecContextDeleter {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameDeleter {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketDeleter {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
-struct SwsDeleter {
-  void operator()(SwsContext* s) const { sws_freeContext(s); }
 };
 
 }  // namespace
@@ -48,7 +30,7 @@ struct VideoReader::Impl {
   bool draining = false;  // the file is read to its end; the decoder is giving back what it holds
 
   [[noreturn]] void fail(const std::string& what, int code) const {
-    throw std::runtime_error("cannot read video '" + path + "': " + what + ": " + av_error_text(code));
+    throw std::runtime_error("cannot read video '" + path + "': " + what + ": " + libav::error_text(code));
   }
 
   // One decoded frame into `frame`; false at the end of the stream.

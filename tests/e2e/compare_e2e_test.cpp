@@ -35,17 +35,6 @@ std::vector<std::string> tiny_still_water(const std::string& command, std::vecto
   return args;
 }
 
-int ffprobe_frames(const fs::path& mp4) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=nb_read_frames -of csv=p=0 '" + mp4.string() + "'";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buf[64] = {0};
-  const bool got = fgets(buf, sizeof buf, pipe) != nullptr;
-  pclose(pipe);
-  return got ? std::atoi(buf) : -1;
-}
-
 // Pixels of a clear colour (a colour map's, not the white, greys and black of background,
 // walls and text) in columns [x0, x1) and rows [y0, y1).
 int coloured_pixels(const Rgb& image, int x0, int x1, int y0, int y1) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/decoded_image.h"
 #include "tests/support/process.h"
 #include "tests/support/run_support.h"
 
@@ -54,17 +55,6 @@ int mpirun_overtop(int ranks, const std::vector<std::string>& args, const fs::pa
 }
 
 bool have_mpirun() { return std::system("command -v mpirun > /dev/null 2>&1") == 0; }
-
-int ffprobe_frames(const fs::path& mp4) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=nb_read_frames -of csv=p=0 " + quoted(mp4.string());
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buf[64] = {0};
-  const bool got = fgets(buf, sizeof buf, pipe) != nullptr;
-  pclose(pipe);
-  return got ? std::atoi(buf) : -1;
-}
 
 }  // namespace
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <thread>
 
+#include "tests/support/decoded_image.h"
 #include "tests/support/process.h"
 #include "tests/support/run_support.h"
 
@@ -27,23 +28,6 @@ std::vector<std::string> tiny_dam_break(std::vector<std::string> extra = {}) {
                                 "--set", "output.width=320", "--set", "output.height=180"};
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
-}
-
-// Frames in an MP4, read by ffprobe (a separate program: the run itself never shells out).
-int ffprobe_frames(const fs::path& mp4, std::string* codec = nullptr) {
-  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                          "stream=codec_name,nb_read_frames -of csv=p=0 '" + mp4.string() + "'";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return -1;
-  char buf[256] = {0};
-  const bool got = fgets(buf, sizeof buf, pipe) != nullptr;
-  pclose(pipe);
-  if (!got) return -1;
-  std::string line(buf);
-  const auto comma = line.find(',');
-  if (comma == std::string::npos) return -1;
-  if (codec) *codec = line.substr(0, comma);
-  return std::stoi(line.substr(comma + 1));
 }
 
 }  // namespace

@@ -31,4 +31,21 @@ inline Rgb decode(const std::filesystem::path& file, int width, int height, int 
   return image;
 }
 
+// Frames in an MP4, read by ffprobe (a separate program: the run itself never shells out).
+inline int ffprobe_frames(const std::filesystem::path& mp4, std::string* codec = nullptr) {
+  const std::string cmd = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                          "stream=codec_name,nb_read_frames -of csv=p=0 '" + mp4.string() + "'";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return -1;
+  char buf[256] = {0};
+  const bool got = fgets(buf, sizeof buf, pipe) != nullptr;
+  pclose(pipe);
+  if (!got) return -1;
+  std::string line(buf);
+  const auto comma = line.find(',');
+  if (comma == std::string::npos) return -1;
+  if (codec) *codec = line.substr(0, comma);
+  return std::stoi(line.substr(comma + 1));
+}
+
 }  // namespace overtop::test
