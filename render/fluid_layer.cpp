@@ -59,20 +59,10 @@ void main() {
 
 FluidLayer::FluidLayer()
     : program_(std::make_unique<ShaderProgram>("fluid resolve", kVertexShader, kFragmentShader)) {
-  glGenTextures(1, &field_texture_);
-  glBindTexture(GL_TEXTURE_2D, field_texture_);
   // Linear: the shader reads the coverage between texel centres, which makes the edge smooth.
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glGenTextures(1, &lut_texture_);
-  glBindTexture(GL_TEXTURE_2D, lut_texture_);
+  field_texture_ = make_clamped_texture(GL_LINEAR);
   // Nearest: the same table entry ColormapLut::at picks for the particles style.
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  lut_texture_ = make_clamped_texture(GL_NEAREST);
   glGenVertexArrays(1, &vertex_array_);
 }
 

@@ -30,13 +30,8 @@ void main() { colour = texture(image, uv); }
 
 FrameTexture::FrameTexture()
     : program_(std::make_unique<ShaderProgram>("frame texture", kVertexShader, kFragmentShader)) {
-  glGenTextures(1, &texture_);
-  glBindTexture(GL_TEXTURE_2D, texture_);
   // Nearest: the texture is drawn 1:1, any filtering would only blur it.
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  texture_ = make_clamped_texture(GL_NEAREST);
   glGenVertexArrays(1, &vertex_array_);  // core profile draws need a bound VAO
 }
 

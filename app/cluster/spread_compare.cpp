@@ -64,19 +64,21 @@ void write_failure_summary(const fs::path& folder, const std::string& message) {
   }
 }
 
-RunStatus status_of(const fs::path& folder) {
-  std::ifstream f(folder / "summary.json");
-  const nlohmann::json s = nlohmann::json::parse(f, nullptr, false);
-  const std::string status = s.is_object() ? s.value("status", "") : "";
-  if (status == "completed") return RunStatus::Completed;
-  if (status == "interrupted" || status.empty()) return RunStatus::Interrupted;  // empty: not started
-  return RunStatus::Failed;
-}
+// How a member ended, from its summary.json: the ranks hand results over through the folders.
+struct MemberEnd {
+  RunStatus status = RunStatus::Interrupted;  // no summary: it never started
+  std::string message;
+};
 
-std::string message_of(const fs::path& folder) {
+MemberEnd member_end(const fs::path& folder) {
   std::ifstream f(folder / "summary.json");
   const nlohmann::json s = nlohmann::json::parse(f, nullptr, false);
-  return s.is_object() ? s.value("message", "") : "";
+  if (!s.is_object()) return {};
+  const std::string status = s.value("status", "");
+  const RunStatus ended = status == "completed"                        ? RunStatus::Completed
+                          : status == "interrupted" || status.empty() ? RunStatus::Interrupted
+                                                                      : RunStatus::Failed;
+  return {ended, s.value("message", "")};
 }
 
 }  // namespace
@@ -139,14 +141,13 @@ CompareOutcome run_compare_spread(const ComparePlan& plan, const CompareOptions&
     // The compare's status is the worst of the members': failed, then interrupted.
     outcome.status = RunStatus::Completed;
     for (std::size_t k = 0; k < n; ++k) {
-      const RunStatus s = ran_on[k] < 0 ? RunStatus::Interrupted : status_of(folders[k]);
-      const std::string why = ran_on[k] < 0 ? "not started: the compare was stopped" : message_of(folders[k]);
-      if (s == RunStatus::Failed && outcome.status != RunStatus::Failed) {
-        outcome.status = RunStatus::Failed;
-        outcome.message = "\"" + plan.members[k].label + "\": " + why;
-      } else if (s == RunStatus::Interrupted && outcome.status == RunStatus::Completed) {
-        outcome.status = RunStatus::Interrupted;
-        outcome.message = "\"" + plan.members[k].label + "\": " + why;
+      const MemberEnd end =
+          ran_on[k] < 0 ? MemberEnd{RunStatus::Interrupted, "not started: the compare was stopped"} : member_end(folders[k]);
+      const bool worse = (end.status == RunStatus::Failed && outcome.status != RunStatus::Failed) ||
+                         (end.status == RunStatus::Interrupted && outcome.status == RunStatus::Completed);
+      if (worse) {
+        outcome.status = end.status;
+        outcome.message = "\"" + plan.members[k].label + "\": " + end.message;
       }
     }
     CompareRunInfo info;

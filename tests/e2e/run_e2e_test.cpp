@@ -187,24 +187,12 @@ TEST(RunE2E, AFailedWriteStopsTheRunWithThePathAndReasonAndKeepsTheRowsBefore) {
   const fs::path dir = fresh_dir("e2e_write_failure");
   const fs::path log = dir / "overtop.log";
   std::vector<std::string> args = tiny_dam_break({"--out", "run", "--set", "duration=0.2", "--set", "output.video=false"});
-  const pid_t pid = fork();
-  if (pid == 0) {
+  const Child child = start_overtop(args, dir, log, [] {
     signal(SIGXFSZ, SIG_IGN);  // the write fails with EFBIG instead of the kernel killing the run
     const rlimit limit{4000, 4000};
     setrlimit(RLIMIT_FSIZE, &limit);
-    if (chdir(dir.c_str()) != 0) _exit(127);
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    std::string exe = OVERTOP_BINARY;
-    argv.push_back(exe.data());
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(exe.c_str(), argv.data());
-    _exit(127);
-  }
-  EXPECT_EQ(wait_exit(Child{pid, log}), 1) << read_text(log);
+  });
+  EXPECT_EQ(wait_exit(child), 1) << read_text(log);
   const std::string out = read_text(log);
   const std::string diag = (dir / "run" / "diagnostics.csv").string();
   EXPECT_NE(out.find("cannot write '" + fs::path("run/diagnostics.csv").string() + "': File too large"), std::string::npos)

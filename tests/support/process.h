@@ -19,14 +19,16 @@ struct Child {
 };
 
 // Runs OVERTOP_BINARY with args in `cwd`; output to `log`. SIGINT is reset to its default in the
-// child, so that a test runner that ignores it does not pass that on through exec.
+// child, so that a test runner that ignores it does not pass that on through exec. `in_child`
+// runs in the child before exec (a resource limit, say).
 inline Child start_overtop(const std::vector<std::string>& args, const std::filesystem::path& cwd,
-                           const std::filesystem::path& log) {
+                           const std::filesystem::path& log, void (*in_child)() = nullptr) {
   Child c;
   c.log = log;
   c.pid = fork();
   if (c.pid == 0) {
     signal(SIGINT, SIG_DFL);
+    if (in_child) in_child();
     if (chdir(cwd.c_str()) != 0) _exit(127);
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     dup2(fd, 1);
