@@ -47,11 +47,20 @@ std::string tick_label(double value, double step) {
 std::vector<Tick> linear_ticks(double lo, double hi, int target) {
   std::vector<Tick> ticks;
   if (!(hi > lo) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
-  const double step = nice_step(hi - lo, target);
-  const double eps = 1e-9 * step;
-  for (double k = std::ceil((lo - eps) / step); k * step <= hi + eps; k += 1.0) {
-    const double v = k * step;
-    ticks.push_back({v, tick_label(v, step)});
+  double step = nice_step(hi - lo, target);
+  // An axis needs two labelled ticks to be read: a short one whose nice step fits once
+  // ([-0.012, 0.019] at step 0.02 gives only "0.00") takes the next smaller nice step.
+  for (int tries = 0; tries < 4; ++tries) {
+    ticks.clear();
+    const double eps = 1e-9 * step;
+    for (double k = std::ceil((lo - eps) / step); k * step <= hi + eps; k += 1.0) {
+      const double v = k * step;
+      ticks.push_back({v, tick_label(v, step)});
+    }
+    if (ticks.size() >= 2) break;
+    const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
+    const double f = std::round(step / decade);  // 1, 2 or 5
+    step = f == 5.0 ? 2.0 * decade : f == 2.0 ? decade : 0.5 * decade;
   }
   return ticks;
 }

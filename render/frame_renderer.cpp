@@ -15,6 +15,7 @@
 #include "render/colormap.h"
 #include "render/fluid_field.h"
 #include "render/fluid_layer.h"
+#include "render/follow_camera.h"
 #include "render/frame_texture.h"
 #include "render/gl_context.h"
 #include "render/imgui_layer.h"
@@ -22,6 +23,7 @@
 #include "render/particle_layer.h"
 #include "render/probe_readout.h"
 #include "render/raster.h"
+#include "render/split_layout.h"
 #include "render/view_transform.h"
 #include "render/wall_layer.h"
 
@@ -52,14 +54,20 @@ std::string sv_text(bool on) { return on ? "surface viscosity on" : "surface vis
 
 std::vector<std::string> probe_items(const solver::Snapshot& s) { return probe_readouts(s.probes); }
 
-bool has_paddle(const solver::Snapshot& s) {
-  return std::find(s.kind.begin(), s.kind.end(), solver::ParticleKind::Paddle) != s.kind.end();
+// A paddle particle inside the region in view (the camera on the structure leaves it out).
+bool shows_paddle(const solver::Snapshot& s, const Region& shown) {
+  const float r = 0.5f * s.dr0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s.kind[i] == solver::ParticleKind::Paddle && s.x[i] + r > shown.min[0] && s.x[i] - r < shown.max[0] &&
+        s.y[i] + r > shown.min[1] && s.y[i] - r < shown.max[1])
+      return true;
+  return false;
 }
 
-// What the colours that are not the colour map's mean.
-std::vector<LegendEntry> legend_for(const solver::Snapshot& s, const RenderSpec& spec) {
+// What the colours that are not the colour map's mean: only what the frame shows.
+std::vector<LegendEntry> legend_for(const solver::Snapshot& s, const RenderSpec& spec, const Region& shown) {
   std::vector<LegendEntry> legend{{"wall", kWallColour, false}};
-  if (has_paddle(s)) legend.push_back({"paddle", kPaddleColour, false});
+  if (shows_paddle(s, shown)) legend.push_back({"paddle", kPaddleColour, false});
   if (spec.style == DrawStyle::Fluid) {
     const Rgba8 mid = colormap_lut(spec.colormap).at(0.5f);
     auto shade = [](std::uint8_t c) { return static_cast<std::uint8_t>(c * kSurfaceLineShade); };
@@ -88,11 +96,12 @@ Bounds view_bounds(const solver::Snapshot& s) {
   return b;
 }
 
-// The camera: the spec's region, or the whole domain and its walls.
-ViewTransform fit_view(const solver::Snapshot& s, const RenderSpec& spec, const Viewport& area) {
-  if (spec.view) return ViewTransform(spec.view->min, spec.view->max, area);
-  const Bounds b = view_bounds(s);
-  return ViewTransform(b.min, b.max, area);
+// The front a follow camera is on (m, absolute): the probe's reading, or where it measures from
+// while the snapshot has none.
+float front_position(const solver::Snapshot& s, const FollowFront& f) {
+  for (const solver::ProbeReading& r : s.probes)
+    if (r.name == f.probe && r.label == f.column) return f.origin_x + f.direction * static_cast<float>(r.value);
+  return f.origin_x;
 }
 
 Viewport intersect(const Viewport& a, const Viewport& b) {
@@ -117,6 +126,7 @@ struct FrameRenderer::Impl {
   ParticleLayer particles;
   WallLayer walls;
   std::vector<FluidField> fluid_fields;  // one per viewport, reused
+  std::vector<FollowCamera> follow;      // one per viewport, for a spec with `follow`
   FluidLayer fluid;
   // The GUI's: its own texture (the window is another size than the scene, and a texture of a
   // new size is reallocated) and ImGui context; last, so they go before the GL context.
@@ -125,6 +135,17 @@ struct FrameRenderer::Impl {
   std::unique_ptr<ImguiLayer> panels;
 
   Impl(int width, int height) : gl(width, height), texture(), imgui(), fluid() {}
+
+  // The camera of viewport k: the spec's region, a window following the front, or the whole
+  // domain and its walls.
+  Region scene_region(const solver::Snapshot& s, const RenderSpec& spec, std::size_t k) {
+    if (spec.view) return *spec.view;
+    const Bounds b = view_bounds(s);
+    const Region whole{b.min, b.max};
+    if (!spec.follow) return whole;
+    while (follow.size() <= k) follow.emplace_back(*spec.follow);
+    return follow[k].update(s.time, front_position(s, *spec.follow), whole);
+  }
 
   // The CPU part of a viewport: background and walls into the canvas, and either the particles
   // too or, in the fluid style, the water splatted into `field` for the GPU pass.
@@ -173,6 +194,10 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
   m.canvas.resize(w, h);
   fill_rect(m.canvas, {0, 0, static_cast<float>(w), static_cast<float>(h)}, kBackground);
 
+  const std::size_t n = snapshots.size();
+  std::vector<Region> scenes;
+  for (std::size_t k = 0; k < n; ++k) scenes.push_back(m.scene_region(*snapshots[k], spec, k));
+
   ImDrawList* list = nullptr;
   std::unique_ptr<Overlay> overlay;
   Viewport body;
@@ -192,7 +217,7 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
     text.time = time_text(snapshots.front()->time);
     if (single) text.probes = probe_items(*snapshots.front());
     text.colour_bar_title = field_label(spec.field);
-    text.legend = legend_for(*snapshots.front(), spec);
+    text.legend = legend_for(*snapshots.front(), spec, scenes.front());
     text.caption = first.caption;
     overlay = std::make_unique<Overlay>(m.imgui, w, h, text);
     body = overlay->body();
@@ -209,8 +234,8 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
   }
 
   // Viewports: one cell per snapshot, in a row or a column, whichever draws the domains
-  // larger. In compare frames each cell starts with its label lines.
-  const std::size_t n = snapshots.size();
+  // larger, all at one scale and aligned (split_layout.h). In compare frames each cell starts
+  // with its label lines.
   std::vector<std::vector<std::string>> labels(n);
   if (!single && overlay)
     for (std::size_t k = 0; k < n; ++k) {
@@ -219,43 +244,29 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
       for (auto& p : probe_items(*snapshots[k])) items.push_back(p);
       labels[k] = items;
     }
-  auto cells = [&](bool in_row) {
-    std::vector<Viewport> out_cells;
-    const float gap = n > 1 ? bare_margin(h) : 0.0f;
-    for (std::size_t k = 0; k < n; ++k) {
-      Viewport c = body;
-      if (in_row) {
-        c.width = (body.width - gap * (n - 1)) / n;
-        c.x = body.x + k * (c.width + gap);
-      } else {
-        c.height = (body.height - gap * (n - 1)) / n;
-        c.y = body.y + k * (c.height + gap);
-      }
-      out_cells.push_back(c);
-    }
-    return out_cells;
-  };
   auto label_lines = [&](std::size_t k, const Viewport& c) {
     if (!overlay || labels[k].empty()) return std::vector<std::string>{};
     std::vector<std::string> lines = overlay->wrap(labels[k], c.width, "    ");
     for (std::string& line : lines) line = overlay->ellipsize(line, c.width);  // never into the next cell
     return lines;
   };
-  auto domain_area = [&](std::size_t k, const Viewport& c) {
-    const float label_h = overlay ? overlay->line_px() * label_lines(k, c).size() : 0.0f;
-    return Viewport{c.x, c.y + label_h, c.width, c.height - label_h};
+  const float gap = n > 1 ? bare_margin(h) : 0.0f;
+  auto layout = [&](bool in_row) {
+    const std::vector<Viewport> cells = split_cells(body, n, in_row, gap);
+    std::size_t most = 0;
+    for (std::size_t k = 0; k < n; ++k) most = std::max(most, label_lines(k, cells[k]).size());
+    const float label_px = overlay ? overlay->line_px() * static_cast<float>(most) : 0.0f;
+    return std::pair{cells, split_views(cells, scenes, label_px, in_row)};
   };
-  auto min_scale = [&](const std::vector<Viewport>& cs) {
-    float s = 1e30f;
-    for (std::size_t k = 0; k < n; ++k)
-      s = std::min(s, fit_view(*snapshots[k], spec, domain_area(k, cs[k])).scale());
-    return s;
-  };
-  const std::vector<Viewport> row = cells(true), column = cells(false);
-  const std::vector<Viewport>& chosen = n == 1 || min_scale(row) >= min_scale(column) ? row : column;
-
-  std::vector<ViewTransform> views;
-  for (std::size_t k = 0; k < n; ++k) views.push_back(fit_view(*snapshots[k], spec, domain_area(k, chosen[k])));
+  auto [cells, split] = layout(true);
+  if (n > 1) {
+    auto column = layout(false);
+    if (column.second.scale > split.scale) {
+      cells = std::move(column.first);
+      split = std::move(column.second);
+    }
+  }
+  const std::vector<ViewTransform>& views = split.views;
   m.fluid_fields.resize(std::max(m.fluid_fields.size(), n));
   for (std::size_t k = 0; k < n; ++k) m.draw_snapshot(*snapshots[k], spec, views[k], m.fluid_fields[k]);
   m.texture.draw(m.canvas);
@@ -267,10 +278,10 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
     overlay->draw_header(list);
     for (std::size_t k = 0; k < n; ++k) {
       // Labels sit right above the drawn domain, not at the top of the cell.
-      const Viewport area = domain_area(k, chosen[k]);
+      const Viewport& area = split.areas[k];
       const ViewTransform& view = views[k];
       const Viewport shown = intersect(view.domain_rect(), area);  // the labels sit on what is fitted
-      const auto lines = label_lines(k, chosen[k]);
+      const auto lines = label_lines(k, cells[k]);
       const float lines_h = overlay->line_px() * lines.size();
       overlay->draw_lines(list, {shown.x, shown.y - lines_h, area.width, lines_h}, lines);
       overlay->draw_scale_bar(list, view, intersect(view.to_pixel_rect(snapshots[k]->domain_min, snapshots[k]->domain_max), area));

@@ -53,7 +53,12 @@ std::vector<std::string> probe_readouts(const std::vector<solver::ProbeReading>&
     if (first) has_eta = false;
     if (r.label == "eta") has_eta = true;
     if (r.label == "surface_y" && has_eta) continue;
-    std::string part = r.label.empty() ? std::string() : column_symbol(r.label) + " = ";
+    // A symbol that repeats the probe's name says it once: probe "front", column "front x"
+    // reads "front: x = …", not "front: front x = …".
+    std::string symbol = r.label.empty() ? std::string() : column_symbol(r.label);
+    if (!r.name.empty() && symbol.size() > r.name.size() + 1 && symbol.compare(0, r.name.size() + 1, r.name + " ") == 0)
+      symbol.erase(0, r.name.size() + 1);
+    std::string part = symbol.empty() ? std::string() : symbol + " = ";
     part += fmt::format("{:.3g}", r.value);
     if (!r.unit.empty()) part.append(" ").append(typeset_unit(r.unit));
     if (first) items.push_back(r.name.empty() ? part : r.name + ": " + part);

@@ -91,4 +91,20 @@ void draw_segment(Frame& canvas, const Viewport& clip, float x0, float y0, float
   }
 }
 
+void fill_square(Frame& canvas, const Viewport& clip, float cx, float cy, float side, float ux, float uy,
+                  Rgba8 colour) {
+  const float half = 0.5f * side, reach = half + 0.5f;
+  const float extent = reach * (std::abs(ux) + std::abs(uy));  // the rotated square's half box
+  const PixelBox b = pixel_box(canvas, clip, cx - extent, cy - extent, cx + extent, cy + extent);
+  for (int y = b.y0; y <= b.y1; ++y) {
+    std::uint8_t* p = canvas.row(y) + static_cast<std::size_t>(b.x0) * 4;
+    for (int x = b.x0; x <= b.x1; ++x, p += 4) {
+      const float px = static_cast<float>(x) + 0.5f - cx, py = static_cast<float>(y) + 0.5f - cy;
+      const float along = std::abs(px * ux + py * uy), across = std::abs(py * ux - px * uy);
+      const float coverage = std::min(reach - along, reach - across);
+      if (coverage > 0) blend(p, colour, coverage_256(coverage));
+    }
+  }
+}
+
 }  // namespace overtop::render

@@ -17,4 +17,9 @@ void splat_disc(Frame& canvas, const Viewport& clip, float cx, float cy, float r
 void draw_segment(Frame& canvas, const Viewport& clip, float x0, float y0, float x1, float y1,
                   float width, Rgba8 colour);
 
+/// Blend a square of side `side` px centred at (cx, cy), its sides along the unit pixel
+/// direction (ux, uy) and across it: square ends, so a row of them ends flush (wall tiles).
+void fill_square(Frame& canvas, const Viewport& clip, float cx, float cy, float side, float ux, float uy,
+                 Rgba8 colour);
+
 }  // namespace overtop::render

@@ -31,6 +31,19 @@ struct Region {
   std::array<float, 2> max{1.0f, 1.0f};
 };
 
+/// A camera on a moving front (a surge front probe): the window `width` metres wide, the whole
+/// scene's height, centred `lead`·width behind the front in its running direction, easing
+/// towards it with time constant `smoothing` (s, simulated).
+struct FollowFront {
+  std::string probe;            // the reading's probe name ...
+  std::string column = "front_x";  // ... and column: distance from `origin_x` along `direction`
+  float origin_x = 0.0f;        // m, where the probe measures from
+  float direction = 1.0f;       // +1: the front runs to +x
+  float width = 1.0f;           // m
+  float lead = 0.2f;            // of the width: the front sits 0.5 + lead across the window
+  float smoothing = 0.2f;       // s
+};
+
 struct RenderSpec {
   int width = 1280;
   int height = 720;
@@ -42,6 +55,8 @@ struct RenderSpec {
   /// The camera: the region kept in view (aspect kept, so more shows along one axis); none
   /// frames the whole domain and its walls.
   std::optional<Region> view;
+  /// A camera following a front instead of a fixed region (view is then unset).
+  std::optional<FollowFront> follow;
 };
 
 // Text the overlay shows beside the colour bar; constant over a run.

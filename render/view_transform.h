@@ -27,6 +27,20 @@ class ViewTransform {
                scale_ * std::max(dy, 0.0f)};
   }
 
+  /// [domain_min, domain_max] at `scale` px/m with domain_min's corner at pixel (left, bottom):
+  /// several scenes drawn at one scale (split views).
+  static ViewTransform placed(std::array<float, 2> domain_min, std::array<float, 2> domain_max, Viewport area,
+                              float scale, float left, float bottom) {
+    ViewTransform v(domain_min, domain_max, area);
+    v.scale_ = scale;
+    v.offset_x_ = left;
+    v.offset_y_ = bottom;
+    const float w = scale * std::max(domain_max[0] - domain_min[0], 0.0f);
+    const float h = scale * std::max(domain_max[1] - domain_min[1], 0.0f);
+    v.fitted_ = {left, bottom - h, w, h};
+    return v;
+  }
+
   /// Pixels per metre, the same along x and y.
   float scale() const { return scale_; }
   float to_pixel_x(float x) const { return offset_x_ + (x - min_[0]) * scale_; }

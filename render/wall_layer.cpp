@@ -48,12 +48,12 @@ void WallLayer::draw_particles(const solver::Snapshot& snapshot, const ViewTrans
       splat_disc(canvas, view.area(), cx, cy, solid ? std::max(radius, 0.75f * side) : radius, colour);
       continue;
     }
-    // Solid: a dr0 × dr0 tile turned along the nearest wall line (a segment dr0 long and dr0
-    // wide), so the layers close up without gaps and the wall face stays flush with its line
-    // instead of scalloped by discs. Half a pixel more each way hides the anti-aliased seams.
+    // Solid: a dr0 × dr0 square tile turned along the nearest wall line, so the layers close
+    // up without gaps, the wall face stays flush with its line instead of scalloped by discs,
+    // and a wall's end is square (round-capped tiles scalloped corners and ends). Half a pixel
+    // more each way hides the anti-aliased seams.
     const std::array<float, 2> t = wall_direction(snapshot, snapshot.x[i], snapshot.y[i]);
-    const float hx = 0.5f * (side * t[0]), hy = -0.5f * (side * t[1]);  // pixel y points down
-    draw_segment(canvas, view.area(), cx - hx, cy - hy, cx + hx, cy + hy, side + 0.5f, colour);
+    fill_square(canvas, view.area(), cx, cy, side + 0.5f, t[0], -t[1], colour);  // pixel y points down
   }
 }
 

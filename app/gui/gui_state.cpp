@@ -4,7 +4,9 @@
 
 #include <algorithm>
 
+#include "app/preset/camera_view.h"
 #include "app/run/run_case.h"
+#include "render/probe_readout.h"
 #include "solver/enum_names.h"
 #include "solver/spec.h"
 
@@ -66,6 +68,12 @@ bool GuiState::open(const std::string& path) {
   edits_.nu_s_edited = false;
   view_ = resolve_render_spec(*p);
   range_auto_ = !p->output.range_given;
+  // The preset's camera and chart strip to begin with; the View panel changes them.
+  camera_ = "whole flume";
+  if (view_.follow) camera_ = "follow " + view_.follow->probe;
+  else if (view_.view) camera_ = "preset's view";
+  charts_.clear();
+  for (const OutputSpec::ChartSeries& c : p->output.charts) charts_.push_back(c.probe + "." + c.column);
   case_name_ = spec.name;
   ++opened_;
   return restart();
@@ -157,6 +165,95 @@ void GuiState::auto_range() {
   p.output.render.range.log = false;
   view_.range = resolve_render_spec(p).range;
   range_auto_ = true;
+}
+
+std::vector<std::string> GuiState::camera_choices() const {
+  std::vector<std::string> names{"whole flume"};
+  if (!preset_) return names;
+  const solver::CaseSpec& spec = preset_->spec;
+  if (preset_->output.render.view) names.push_back("preset's view");
+  for (const std::string target : {std::string("structure"), std::string("gate")})
+    if (target_box(spec, target)) names.push_back(target);
+  for (const solver::ProbeSpec& p : spec.probes) {
+    names.push_back(p.name);
+    if (p.type == solver::ProbeType::SurgeFront) names.push_back("follow " + p.name);
+  }
+  return names;
+}
+
+bool GuiState::set_camera(const std::string& name) {
+  if (!preset_) return false;
+  const solver::CaseSpec& spec = preset_->spec;
+  if (name == "whole flume") {
+    view_.view.reset();
+    view_.follow.reset();
+  } else if (name == "preset's view") {
+    if (!preset_->output.render.view) return false;
+    view_.view = preset_->output.render.view;
+    view_.follow.reset();
+  } else if (name.rfind("follow ", 0) == 0) {
+    std::optional<render::FollowFront> f = follow_front(spec, name.substr(7));
+    if (!f) return false;
+    view_.follow = f;
+    view_.view.reset();
+  } else {
+    std::optional<render::Region> r = named_view(spec, name, default_view_margin(spec));
+    if (!r) return false;
+    view_.view = r;
+    view_.follow.reset();
+  }
+  camera_ = name;
+  return true;
+}
+
+std::vector<std::string> GuiState::chart_choices() const {
+  std::vector<std::string> names;
+  const auto& members = plots_.members();
+  if (members.empty()) return names;
+  for (const PlotSeries& s : members[0])
+    if (!s.probe.empty()) names.push_back(s.probe + "." + s.column);
+  return names;
+}
+
+bool GuiState::chart_shown(const std::string& probe_column) const {
+  return std::find(charts_.begin(), charts_.end(), probe_column) != charts_.end();
+}
+
+bool GuiState::set_chart(const std::string& probe_column, bool on) {
+  if (!preset_) return false;
+  bool known = false;
+  for (const solver::ProbeSpec& ps : preset_->spec.probes)
+    if (const auto probe = solver::make_probe(ps, preset_->spec))
+      for (const solver::ProbeColumn& c : probe->columns()) known = known || ps.name + "." + c.name == probe_column;
+  if (!known) return false;
+  const auto it = std::find(charts_.begin(), charts_.end(), probe_column);
+  if (on && it == charts_.end()) charts_.push_back(probe_column);
+  if (!on && it != charts_.end()) charts_.erase(it);
+  return true;
+}
+
+render::ChartStrip GuiState::chart_strip() const {
+  render::ChartStrip strip;
+  strip.t_end = preset_ ? preset_->spec.duration : 1.0;
+  const auto& members = plots_.members();
+  const std::vector<float>& t = plots_.times().values;
+  for (const std::string& name : charts_)
+    for (std::size_t k = 0; k < members.size(); ++k)
+      for (const PlotSeries& s : members[k]) {
+        if (s.probe.empty() || s.probe + "." + s.column != name) continue;
+        render::StripSeries series;
+        const std::string member = members.size() > 1 ? (k == 0 ? "off: " : "on: ") : "";
+        series.title = fmt::format("{}{}: {} [{}]", member, s.probe, render::column_symbol(s.column),
+                                   render::typeset_unit(s.unit));
+        const std::size_t n = std::min(t.size(), s.values.size());
+        // The newest n samples of each (both lose their oldest half together when full).
+        for (std::size_t i = 0; i < n; ++i) {
+          series.t.push_back(t[t.size() - n + i]);
+          series.value.push_back(s.values[s.values.size() - n + i]);
+        }
+        strip.series.push_back(std::move(series));
+      }
+  return strip;
 }
 
 void GuiState::fail(int exit_code, const std::string& message) {

@@ -10,11 +10,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/gui/live_plots.h"
 #include "app/gui/solver.h"
 #include "app/preset/preset_loader.h"
+#include "render/chart_strip.h"
 #include "render/render_spec.h"
 
 namespace overtop::app {
@@ -66,6 +68,24 @@ class GuiState {
   /// The range from physical scales for the field shown (DESIGN §3), not from the frame.
   void auto_range();
   void set_overlay(bool on) { overlay_ = on; }
+  void set_style(render::DrawStyle style) { view_.style = style; }
+  /// The camera, one of camera_choices(): "whole flume", "structure", "gate", a probe's name,
+  /// "follow <surge front probe>". False (and unchanged) when the open case has no such target.
+  bool set_camera(const std::string& name);
+  const std::string& camera() const { return camera_; }
+  std::vector<std::string> camera_choices() const;
+  /// The chart strip under the scene: "probe.column" series, as `output.charts` names them
+  /// (the preset's to begin with). False when the open case has no such column.
+  bool set_chart(const std::string& probe_column, bool on);
+  bool chart_shown(const std::string& probe_column) const;
+  /// Every probe column the strip can show, "probe.column".
+  std::vector<std::string> chart_choices() const;
+  /// The strip for the frame on screen, from the live plots' history: one chart per series
+  /// and member (titled "off:"/"on:" in the split view). Empty: no strip.
+  render::ChartStrip chart_strip() const;
+  /// Scroll the panel column to its top or bottom on the next frame (a script's scroll_panels).
+  void scroll_panels(bool to_bottom) { panel_scroll_ = to_bottom; }
+  std::optional<bool> take_panel_scroll() { return std::exchange(panel_scroll_, std::nullopt); }
 
   void quit() { quit_ = true; }
   /// Ends the session with `exit_code`; the first failure's code and message are kept.
@@ -123,6 +143,9 @@ class GuiState {
 
   render::RenderSpec view_;
   bool range_auto_ = true;
+  std::string camera_ = "whole flume";
+  std::vector<std::string> charts_;  // "probe.column"
+  std::optional<bool> panel_scroll_;
   bool real_time_ = true;
   bool overlay_ = true;
 

@@ -21,19 +21,20 @@ void PlotSeries::add(double value) {
 void LivePlots::start(const GuiFrame& frame) {
   generation_ = frame.generation;
   members_.assign(frame.snapshots.size(), {});
+  times_.values.clear();
   for (std::size_t k = 0; k < frame.snapshots.size(); ++k) {
     auto& p = members_[k];
-    p.push_back({"surface velocity RMS [m/s]", {}});
-    p.push_back({"surface pressure RMS [-]", {}});
-    p.push_back({"detached particles [-]", {}});
-    p.push_back({"surface level RMS [m]", {}});
-    p.push_back({"kinetic energy [J/m]", {}});
-    for (const auto& r : frame.snapshots[k]->probes) p.push_back({r.name + ": " + r.label + " [" + r.unit + "]", {}});
+    for (const char* label : {"surface velocity RMS [m/s]", "surface pressure RMS [-]", "detached particles [-]",
+                              "surface level RMS [m]", "kinetic energy [J/m]"})
+      p.push_back({label, {}, {}, {}, {}});
+    for (const auto& r : frame.snapshots[k]->probes)
+      p.push_back({r.name + ": " + r.label + " [" + r.unit + "]", {}, r.name, r.label, r.unit});
   }
 }
 
 void LivePlots::add(const GuiFrame& frame) {
   if (frame.generation != generation_ || members_.size() != frame.snapshots.size()) start(frame);
+  if (!frame.snapshots.empty()) times_.add(frame.snapshots[0]->time);
   for (std::size_t k = 0; k < frame.samples.size(); ++k) {
     const GuiSample& s = frame.samples[k];
     auto& p = members_[k];

@@ -14,6 +14,7 @@ namespace overtop::app {
 struct PlotSeries {
   std::string label;  // with its unit, e.g. "kinetic energy [J/m]"
   std::vector<float> values;
+  std::string probe, column, unit;  // a probe's series: its name, CSV column and unit; else empty
   void add(double value);
 };
 
@@ -23,12 +24,15 @@ class LivePlots {
   void add(const GuiFrame& frame);
   /// Per member (the split view has two), the same series in the same order.
   const std::vector<std::vector<PlotSeries>>& members() const { return members_; }
+  /// The simulated time of each sample (s), as many as every series has.
+  const PlotSeries& times() const { return times_; }
 
  private:
   void start(const GuiFrame& frame);
 
   std::uint64_t generation_ = 0;
   std::vector<std::vector<PlotSeries>> members_;
+  PlotSeries times_{"time [s]", {}, {}, {}, {}};
 };
 
 }  // namespace overtop::app

@@ -84,6 +84,8 @@ void GuiPanels::draw(int height, double fps) {
                            "F next field   C next colour map\nP screenshot   Q or Esc quit");
   }
   ImGui::PopItemWidth();
+  // The column scrolls (wheel, scrollbar) when its panels are taller than the window.
+  if (const std::optional<bool> bottom = state_.take_panel_scroll()) ImGui::SetScrollY(*bottom ? ImGui::GetScrollMaxY() : 0.0f);
   ImGui::End();
 }
 
@@ -154,6 +156,22 @@ void GuiPanels::view_panel() {
   if (ImGui::Checkbox("overlay", &overlay)) state_.set_overlay(overlay);
   bool split = state_.edits().split;
   if (ImGui::Checkbox("split view: SV off | on", &split)) state_.set_split(split);
+  int style = view.style == render::DrawStyle::Fluid ? 1 : 0;
+  if (ImGui::Combo("style", &style, "particles\0fluid\0"))
+    state_.set_style(style == 1 ? render::DrawStyle::Fluid : render::DrawStyle::Particles);
+  if (ImGui::BeginCombo("camera", state_.camera().c_str())) {
+    for (const std::string& name : state_.camera_choices())
+      if (ImGui::Selectable(name.c_str(), name == state_.camera())) state_.set_camera(name);
+    ImGui::EndCombo();
+  }
+  const std::vector<std::string> charts = state_.chart_choices();
+  if (!charts.empty() && ImGui::TreeNode("chart strip")) {
+    for (const std::string& name : charts) {
+      bool on = state_.chart_shown(name);
+      if (ImGui::Checkbox(name.c_str(), &on)) state_.set_chart(name, on);
+    }
+    ImGui::TreePop();
+  }
 }
 
 void GuiPanels::physics_panel() {

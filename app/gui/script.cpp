@@ -47,6 +47,10 @@ const std::map<std::string, Verb>& verbs() {
       {"field", {GuiActionKind::Field, Verb::Text, "field NAME (as output.field in a preset)"}},
       {"colormap", {GuiActionKind::Colormap, Verb::Text, "colormap viridis|cividis|turbo|diverging"}},
       {"range", {GuiActionKind::Range, Verb::TwoNumbersOrAuto, "range MIN MAX (MIN < MAX) or range auto"}},
+      {"style", {GuiActionKind::Style, Verb::Text, "style particles|fluid"}},
+      {"camera", {GuiActionKind::Camera, Verb::Text, "camera NAME (whole flume, structure, gate, a probe, follow PROBE)"}},
+      {"chart", {GuiActionKind::Chart, Verb::Text, "chart PROBE.COLUMN on|off"}},
+      {"scroll_panels", {GuiActionKind::ScrollPanels, Verb::Text, "scroll_panels top|bottom"}},
       {"play", {GuiActionKind::Play, Verb::None, "play"}},
       {"pause", {GuiActionKind::Pause, Verb::None, "pause"}},
       {"step", {GuiActionKind::Step, Verb::None, "step"}},
@@ -101,6 +105,13 @@ GuiScript parse_gui_script(const std::string& text, const std::string& file) {
         ok = !rest.empty();
         if (ok && verb.kind == GuiActionKind::Set) ok = rest.find('=') != std::string::npos && rest.front() != '=';
         if (ok && verb.kind == GuiActionKind::Scheme) ok = solver::value_of(solver::kSchemeNames, rest).has_value();
+        if (ok && verb.kind == GuiActionKind::Style) ok = rest == "particles" || rest == "fluid";
+        if (ok && verb.kind == GuiActionKind::ScrollPanels) ok = rest == "top" || rest == "bottom";
+        if (ok && verb.kind == GuiActionKind::Chart) {
+          const auto space = rest.find_last_of(" \t");
+          const std::string on = space == std::string::npos ? "" : rest.substr(space + 1);
+          ok = space != std::string::npos && (on == "on" || on == "off") && trim(rest.substr(0, space)).find('.') != std::string::npos;
+        }
         break;
       case Verb::Number:
         ok = parse_number(rest, a.a) && a.a >= 0.0 && (verb.kind != GuiActionKind::Dr0 || a.a > 0.0);

@@ -21,6 +21,10 @@ enum class GuiActionKind {
   Field,             // field NAME
   Colormap,          // colormap NAME
   Range,             // range MIN MAX | range auto
+  Style,             // style particles|fluid
+  Camera,            // camera NAME         (as the View panel's camera list)
+  Chart,             // chart PROBE.COLUMN on|off
+  ScrollPanels,      // scroll_panels top|bottom
   Play, Pause, Step, Restart,
   Wait,              // wait SECONDS        (simulated time shown)
   WaitFrames,        // wait_frames N       (window frames)

@@ -88,6 +88,24 @@ bool GuiScriptPlayer::step(GuiState& state, GuiRecorder& recorder) {
       if (a.text == "auto") state.auto_range();
       else state.set_range(static_cast<float>(a.a), static_cast<float>(a.b));
       break;
+    case GuiActionKind::Style:
+      state.set_style(a.text == "fluid" ? render::DrawStyle::Fluid : render::DrawStyle::Particles);
+      break;
+    case GuiActionKind::Camera:
+      if (!state.set_camera(a.text)) {
+        std::string names;
+        for (const std::string& n : state.camera_choices()) names += (names.empty() ? "" : ", ") + n;
+        state.fail(2, where + "expected a camera of this case (" + names + "), found '" + a.text + "'");
+      }
+      break;
+    case GuiActionKind::Chart: {
+      const auto space = a.text.find_last_of(" \t");
+      const std::string name = a.text.substr(0, a.text.find_last_not_of(" \t", space) + 1);
+      if (!state.set_chart(name, a.text.substr(space + 1) == "on"))
+        state.fail(2, where + "expected a probe column of this case (PROBE.COLUMN, as output.charts), found '" + name + "'");
+      break;
+    }
+    case GuiActionKind::ScrollPanels: state.scroll_panels(a.text == "bottom"); break;
     case GuiActionKind::Play: state.play(); break;
     case GuiActionKind::Pause: state.pause(); break;
     case GuiActionKind::Step: state.step(); break;

@@ -81,13 +81,11 @@ void Session::draw_scene(int width, int height) {
   view.overlay = state_.overlay();
   const GuiFrame* shown = state_.shown();
   if (const std::vector<render::OverlayInfo>* infos = state_.shown_infos()) {
-    if (shown->snapshots.size() == 1) {
-      renderer_.draw(*shown->snapshots[0], view, (*infos)[0], scene_);
-    } else {
-      std::vector<const solver::Snapshot*> snaps;
-      for (const auto& s : shown->snapshots) snaps.push_back(s.get());
-      renderer_.draw_side_by_side(snaps, view, *infos, scene_);
-    }
+    const render::ChartStrip strip = state_.chart_strip();
+    const render::ChartStrip* charts = strip.series.empty() ? nullptr : &strip;
+    std::vector<const solver::Snapshot*> snaps;
+    for (const auto& s : shown->snapshots) snaps.push_back(s.get());
+    renderer_.draw_side_by_side(snaps, view, *infos, scene_, charts);
     return;
   }
   // Nothing to draw yet (no case, or the first frame of a restart is on its way).

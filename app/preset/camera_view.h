@@ -20,8 +20,18 @@ double default_view_margin(const solver::CaseSpec& spec);
 /// Nullopt when the case has no such target.
 std::optional<render::Region> target_box(const solver::CaseSpec& spec, const std::string& target);
 
-/// Read `output.view` ("structure", {"target": …, "margin": m} or {"min": [x, y], "max": [x, y]})
-/// from `output`; problems go to the reader. Nullopt: the whole domain.
-std::optional<render::Region> read_camera_view(JsonObject& output, const solver::CaseSpec& spec);
+/// A named target's box grown by `margin` (m) on every side: what `output.view: "structure"`
+/// shows. Nullopt when the case has no such target.
+std::optional<render::Region> named_view(const solver::CaseSpec& spec, const std::string& target, double margin);
+
+/// The surge_front probe `name` ("front": the case's first) as a follow camera with the
+/// default width (half the domain's length), lead and smoothing. Nullopt when there is none.
+std::optional<render::FollowFront> follow_front(const solver::CaseSpec& spec, const std::string& name);
+
+/// Read `output.view` ("structure", {"target": …, "margin": m}, {"min": [x, y], "max": [x, y]}
+/// or {"follow": "front" | a surge_front probe, "width": m, "lead": f, "smoothing": s}) from
+/// `output` into `render` (its view or its follow camera); problems go to the reader. Neither
+/// set: the whole domain.
+void read_camera_view(JsonObject& output, const solver::CaseSpec& spec, render::RenderSpec& render);
 
 }  // namespace overtop::app

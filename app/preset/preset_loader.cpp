@@ -359,11 +359,21 @@ void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out)
                        fmt::format("{} s ({} at {} fps, {} s per video second)", duration, instants, out.fps,
                                    out.playback));
   }
-  for (const char* key : {"width", "height"}) {
-    int& size = std::string_view(key) == "width" ? out.width : out.height;
-    size = obj.integer(key, size);
-    // yuv420p halves the chroma planes, so H.264 needs even sizes.
-    need(obj, key, size >= 16 && size <= 7680 && size % 2 == 0, "an even integer in [16, 7680] (pixels)", size);
+  // `size` names a video size (HD 720p, full HD 1080p); `width` and `height` give any other.
+  if (obj.has("size")) {
+    const std::vector<std::pair<std::string, std::pair<int, int>>> sizes{{"720p", {1280, 720}}, {"1080p", {1920, 1080}}};
+    const auto [w, h] = obj.choice("size", std::pair{out.width, out.height}, sizes);
+    out.width = w;
+    out.height = h;
+    for (const char* key : {"width", "height"})
+      obj.forbid(key, "\"size\" gives the width and height; give either \"size\" or \"width\" and \"height\"");
+  } else {
+    for (const char* key : {"width", "height"}) {
+      int& size = std::string_view(key) == "width" ? out.width : out.height;
+      size = obj.integer(key, size);
+      // yuv420p halves the chroma planes, so H.264 needs even sizes.
+      need(obj, key, size >= 16 && size <= 7680 && size % 2 == 0, "an even integer in [16, 7680] (pixels)", size);
+    }
   }
   out.render.width = out.width;
   out.render.height = out.height;
@@ -385,7 +395,7 @@ void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out)
   }
   out.render.overlay = obj.boolean("overlay", out.render.overlay);
   out.render.style = obj.choice("style", out.render.style, render::kDrawStyleNames);
-  out.render.view = read_camera_view(obj, spec);
+  read_camera_view(obj, spec, out.render);
   out.title = obj.string("title", out.title);
   out.caption = obj.string("caption", first_clause(spec.description));
   // Charts name "<probe>.<column>", the columns its CSV has (the probe's own list, so the two

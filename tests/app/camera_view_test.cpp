@@ -89,14 +89,71 @@ TEST(CameraView, BadViewsAreRefusedWithPathExpectedAndFound) {
   EXPECT_EQ(problems({{"output", {{"view", {{"max", {1.0, 1.0}}}}}}}),
             "cases/x.json: /output/view/min: expected [x, y] (m), or a \"target\", found nothing\n");
   EXPECT_EQ(problems({{"output", {{"view", {{"target", "gate"}, {"zoom", 2}}}}}}),
-            "cases/x.json: /output/view/zoom: expected a known key (one of \"target\", \"margin\", \"min\", "
-            "\"max\"), found \"zoom\"\n");
+            "cases/x.json: /output/view/zoom: expected a known key (one of \"follow\", \"target\", \"margin\", "
+            "\"min\", \"max\"), found \"zoom\"\n");
   EXPECT_EQ(problems({{"output", {{"style", "smooth"}}}}),
             "cases/x.json: /output/style: expected one of \"particles\", \"fluid\", found \"smooth\"\n");
   EXPECT_EQ(problems(json::object(), {"output.view=gates"}),
             "--set: /output/view: expected \"structure\" (with a \"structure\" block), \"gate\" (with an "
             "overtopping_gate probe) or a probe name; this case has \"structure\", \"gate\", \"g1\", \"q\", found "
             "\"gates\"\n");
+}
+
+// {"follow": "front"} follows the case's surge_front probe; its keys are checked like any other.
+TEST(CameraView, FollowTakesASurgeFrontProbeAndCheckedKeys) {
+  const json front = {{"probes", {{{"name", "g1"}, {"type", "wave_gauge"}, {"x", 0.5}},
+                                  {{"name", "surge"}, {"type", "surge_front"}, {"position", {0.2, 0.0}}}}}};
+  LoadResult r = load(front, {R"(output.view={"follow": "front", "width": 1.2, "lead": 0.3})"});
+  ASSERT_TRUE(r.ok()) << format_problems(r.problems);
+  EXPECT_FALSE(r.preset->output.render.view.has_value());
+  ASSERT_TRUE(r.preset->output.render.follow.has_value());
+  const render::FollowFront& f = *r.preset->output.render.follow;
+  EXPECT_EQ(f.probe, "surge");
+  EXPECT_EQ(f.column, "front_x");
+  EXPECT_FLOAT_EQ(f.origin_x, 0.2f);
+  EXPECT_FLOAT_EQ(f.direction, 1.0f);
+  EXPECT_FLOAT_EQ(f.width, 1.2f);
+  EXPECT_FLOAT_EQ(f.lead, 0.3f);
+  r = load(front, {R"(output.view={"follow": "surge"})"});
+  ASSERT_TRUE(r.ok()) << format_problems(r.problems);
+  EXPECT_FLOAT_EQ(r.preset->output.render.follow->width, 1.7f);  // half the 3.4 m domain
+
+  EXPECT_EQ(problems({{"output", {{"view", {{"follow", "front"}}}}}}),
+            "cases/x.json: /output/view/follow: expected \"front\" or the name of a surge_front probe (the front it "
+            "follows); this case has none, found \"front\"\n");
+  json bad = front;
+  bad["output"] = {{"view", {{"follow", "g1"}, {"width", 0}, {"lead", 0.6}, {"smoothing", -1}, {"margin", 0.1}}}};
+  EXPECT_EQ(problems(bad),
+            "cases/x.json: /output/view/width: expected a number > 0 (m, the window's width), found 0\n"
+            "cases/x.json: /output/view/lead: expected a number in [0, 0.45] (of the width: how far ahead of the "
+            "centre the front sits), found 0.6\n"
+            "cases/x.json: /output/view/smoothing: expected a number >= 0 (s, the camera's easing time; 0: none), "
+            "found -1\n"
+            "cases/x.json: /output/view/margin: expected no \"margin\" (only a view with a \"target\" takes it), "
+            "found 0.1\n"
+            "cases/x.json: /output/view/follow: expected \"front\" or the name of a surge_front probe (the front it "
+            "follows); this case has \"surge\", found \"g1\"\n");
+}
+
+// `output.size` names the two video sizes; `width`/`height` still give any other, not both.
+TEST(OutputSize, PresetsBesideWidthAndHeight) {
+  LoadResult r = load(json::object(), {"output.size=1080p"});
+  ASSERT_TRUE(r.ok()) << format_problems(r.problems);
+  EXPECT_EQ(r.preset->output.width, 1920);
+  EXPECT_EQ(r.preset->output.height, 1080);
+  EXPECT_EQ(r.preset->output.render.width, 1920);
+  r = load({{"output", {{"size", "720p"}}}});
+  ASSERT_TRUE(r.ok()) << format_problems(r.problems);
+  EXPECT_EQ(r.preset->output.width, 1280);
+  EXPECT_EQ(r.preset->output.height, 720);
+  r = load({{"output", {{"width", 640}, {"height", 360}}}});
+  ASSERT_TRUE(r.ok()) << format_problems(r.problems);
+  EXPECT_EQ(r.preset->output.width, 640);
+  EXPECT_EQ(problems({{"output", {{"size", "4k"}}}}),
+            "cases/x.json: /output/size: expected one of \"720p\", \"1080p\", found \"4k\"\n");
+  EXPECT_EQ(problems({{"output", {{"width", 640}}}}, {"output.size=720p"}),
+            "cases/x.json: /output/width: expected no \"width\" (\"size\" gives the width and height; give either "
+            "\"size\" or \"width\" and \"height\"), found 640\n");
 }
 
 TEST(CameraView, StructureTargetNeedsAStructure) {

@@ -21,10 +21,19 @@ TEST(ProbeReadout, EachProbeIsNamedWithItsSymbolsAndUnits) {
 }
 
 TEST(ProbeReadout, UnknownLabelsAndUnitsAreKept) {
-  EXPECT_EQ(probe_readouts({{"front", "front x", "m", 0.8}}), std::vector<std::string>{"front: front x = 0.8 m"});
+  EXPECT_EQ(probe_readouts({{"surge", "front x", "m", 0.8}}), std::vector<std::string>{"surge: front x = 0.8 m"});
   EXPECT_EQ(typeset_unit("m^2/s^2"), "m²/s²");
   EXPECT_EQ(typeset_unit("1/s"), "1/s");
   EXPECT_EQ(typeset_unit("Pa"), "Pa");
+}
+
+// The dam break's surge-front probe is named "front": its column's symbol "front x" is not
+// said twice ("front: front x = 0.438 m" was what frames showed).
+TEST(ProbeReadout, ASymbolRepeatingTheProbeNameSaysItOnce) {
+  EXPECT_EQ(probe_readouts({{"front", "front_x", "m", 0.438}, {"front", "column_height", "m", 0.12}}),
+            std::vector<std::string>{"front: x = 0.438 m, column h = 0.12 m"});
+  EXPECT_EQ(probe_readouts({{"front", "front x", "m", 0.8}}), std::vector<std::string>{"front: x = 0.8 m"});
+  EXPECT_EQ(probe_readouts({{"frontal", "front_x", "m", 0.8}}), std::vector<std::string>{"frontal: front x = 0.8 m"});
 }
 
 }  // namespace
