@@ -283,7 +283,12 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
       const Viewport shown = intersect(view.domain_rect(), area);  // the labels sit on what is fitted
       const auto lines = label_lines(k, cells[k]);
       const float lines_h = overlay->line_px() * lines.size();
-      overlay->draw_lines(list, {shown.x, shown.y - lines_h, area.width, lines_h}, lines);
+      // Left-aligned with the scene, but moved left as far as the longest line needs to stay
+      // in its cell (a camera region narrower than the cell centres the scene in it).
+      float widest = 0.0f;
+      for (const std::string& line : lines) widest = std::max(widest, overlay->text_width(line));
+      const float x = std::max(area.x, std::min(shown.x, area.x + area.width - widest));
+      overlay->draw_lines(list, {x, shown.y - lines_h, area.x + area.width - x, lines_h}, lines);
       overlay->draw_scale_bar(list, view, intersect(view.to_pixel_rect(snapshots[k]->domain_min, snapshots[k]->domain_max), area));
     }
     overlay->draw_footer(list, spec.range, colormap_lut(spec.colormap));

@@ -68,9 +68,10 @@ class Overlay {
   /// visible part of the domain, pixels), about a fifth of its width, on a white plate so it
   /// reads over water and walls.
   void draw_scale_bar(ImDrawList* list, const ViewTransform& view, const Viewport& shown) const;
+  /// Width of `s` in px at the overlay's font.
+  float text_width(const std::string& s) const;
 
  private:
-  float text_width(const std::string& s) const;
   float legend_width() const;
 
   ImguiLayer& imgui_;

@@ -44,6 +44,13 @@ std::string column_symbol(const std::string& column) {
   return column;
 }
 
+std::string column_symbol(const std::string& probe, const std::string& column) {
+  std::string symbol = column_symbol(column);
+  if (!probe.empty() && symbol.size() > probe.size() + 1 && symbol.compare(0, probe.size() + 1, probe + " ") == 0)
+    symbol.erase(0, probe.size() + 1);
+  return symbol;
+}
+
 std::vector<std::string> probe_readouts(const std::vector<solver::ProbeReading>& readings) {
   std::vector<std::string> items;
   bool has_eta = false;
@@ -53,11 +60,7 @@ std::vector<std::string> probe_readouts(const std::vector<solver::ProbeReading>&
     if (first) has_eta = false;
     if (r.label == "eta") has_eta = true;
     if (r.label == "surface_y" && has_eta) continue;
-    // A symbol that repeats the probe's name says it once: probe "front", column "front x"
-    // reads "front: x = …", not "front: front x = …".
-    std::string symbol = r.label.empty() ? std::string() : column_symbol(r.label);
-    if (!r.name.empty() && symbol.size() > r.name.size() + 1 && symbol.compare(0, r.name.size() + 1, r.name + " ") == 0)
-      symbol.erase(0, r.name.size() + 1);
+    const std::string symbol = r.label.empty() ? std::string() : column_symbol(r.name, r.label);
     std::string part = symbol.empty() ? std::string() : symbol + " = ";
     part += fmt::format("{:.3g}", r.value);
     if (!r.unit.empty()) part.append(" ").append(typeset_unit(r.unit));

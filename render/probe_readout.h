@@ -14,6 +14,9 @@ std::string typeset_unit(std::string unit);
 /// The symbol a probe column is printed with: "eta" → "η", "volume" → "V", "discharge" → "q";
 /// a label that is no known column name is kept as it is.
 std::string column_symbol(const std::string& column);
+/// column_symbol() as written after the probe's name: without the name when the symbol starts
+/// with it (probe "front", column "front_x": "x", so "front: x", not "front: front x").
+std::string column_symbol(const std::string& probe, const std::string& column);
 /// One item per probe (readings of consecutive equal names grouped), e.g. "g1: η = 0.0123 m".
 /// surface_y is left out beside eta: it is eta plus the still level, no news on a frame.
 std::vector<std::string> probe_readouts(const std::vector<solver::ProbeReading>& readings);

@@ -51,9 +51,10 @@ void WallLayer::draw_particles(const solver::Snapshot& snapshot, const ViewTrans
     // Solid: a dr0 × dr0 square tile turned along the nearest wall line, so the layers close
     // up without gaps, the wall face stays flush with its line instead of scalloped by discs,
     // and a wall's end is square (round-capped tiles scalloped corners and ends). Half a pixel
-    // more each way hides the anti-aliased seams.
+    // more each way: where four tiles meet, each then covers the corner pixel fully (with a
+    // quarter pixel, four 3/4 blends left a seam a grey level light).
     const std::array<float, 2> t = wall_direction(snapshot, snapshot.x[i], snapshot.y[i]);
-    fill_square(canvas, view.area(), cx, cy, side + 0.5f, t[0], -t[1], colour);  // pixel y points down
+    fill_square(canvas, view.area(), cx, cy, side + 1.0f, t[0], -t[1], colour);  // pixel y points down
   }
 }
 

@@ -172,7 +172,7 @@ std::vector<std::string> GuiState::camera_choices() const {
   if (!preset_) return names;
   const solver::CaseSpec& spec = preset_->spec;
   if (preset_->output.render.view) names.push_back("preset's view");
-  for (const std::string target : {std::string("structure"), std::string("gate")})
+  for (const char* target : {"structure", "gate"})
     if (target_box(spec, target)) names.push_back(target);
   for (const solver::ProbeSpec& p : spec.probes) {
     names.push_back(p.name);
@@ -243,7 +243,7 @@ render::ChartStrip GuiState::chart_strip() const {
         if (s.probe.empty() || s.probe + "." + s.column != name) continue;
         render::StripSeries series;
         const std::string member = members.size() > 1 ? (k == 0 ? "off: " : "on: ") : "";
-        series.title = fmt::format("{}{}: {} [{}]", member, s.probe, render::column_symbol(s.column),
+        series.title = fmt::format("{}{}: {} [{}]", member, s.probe, render::column_symbol(s.probe, s.column),
                                    render::typeset_unit(s.unit));
         const std::size_t n = std::min(t.size(), s.values.size());
         // The newest n samples of each (both lose their oldest half together when full).

@@ -108,9 +108,9 @@ GuiScript parse_gui_script(const std::string& text, const std::string& file) {
         if (ok && verb.kind == GuiActionKind::Style) ok = rest == "particles" || rest == "fluid";
         if (ok && verb.kind == GuiActionKind::ScrollPanels) ok = rest == "top" || rest == "bottom";
         if (ok && verb.kind == GuiActionKind::Chart) {
-          const auto space = rest.find_last_of(" \t");
-          const std::string on = space == std::string::npos ? "" : rest.substr(space + 1);
-          ok = space != std::string::npos && (on == "on" || on == "off") && trim(rest.substr(0, space)).find('.') != std::string::npos;
+          const auto last = rest.find_last_of(" \t");
+          const std::string on = last == std::string::npos ? "" : rest.substr(last + 1);
+          ok = last != std::string::npos && (on == "on" || on == "off") && trim(rest.substr(0, last)).find('.') != std::string::npos;
         }
         break;
       case Verb::Number:

@@ -97,7 +97,7 @@ void RenderThread::run() {
     render::ChartStrip strip;
     strip.t_end = job_.duration;
     for (const OutputSpec::ChartSeries& c : out.charts)
-      strip.series.push_back({fmt::format("{}: {} [{}]", c.probe, render::column_symbol(c.column),
+      strip.series.push_back({fmt::format("{}: {} [{}]", c.probe, render::column_symbol(c.probe, c.column),
                                           render::typeset_unit(c.unit)),
                               {}, {}});
     std::vector<std::unique_ptr<solver::Snapshot>> taken(queues_.size());

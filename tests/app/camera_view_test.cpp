@@ -130,7 +130,7 @@ TEST(CameraView, FollowTakesASurgeFrontProbeAndCheckedKeys) {
             "cases/x.json: /output/view/smoothing: expected a number >= 0 (s, the camera's easing time; 0: none), "
             "found -1\n"
             "cases/x.json: /output/view/margin: expected no \"margin\" (only a view with a \"target\" takes it), "
-            "found 0.1\n"
+            "found a number 0.1\n"
             "cases/x.json: /output/view/follow: expected \"front\" or the name of a surge_front probe (the front it "
             "follows); this case has \"surge\", found \"g1\"\n");
 }
@@ -153,7 +153,7 @@ TEST(OutputSize, PresetsBesideWidthAndHeight) {
             "cases/x.json: /output/size: expected one of \"720p\", \"1080p\", found \"4k\"\n");
   EXPECT_EQ(problems({{"output", {{"width", 640}}}}, {"output.size=720p"}),
             "cases/x.json: /output/width: expected no \"width\" (\"size\" gives the width and height; give either "
-            "\"size\" or \"width\" and \"height\"), found 640\n");
+            "\"size\" or \"width\" and \"height\"), found a number 640\n");
 }
 
 TEST(CameraView, StructureTargetNeedsAStructure) {
