@@ -7,7 +7,9 @@
 #include <cmath>
 
 #include "render/default_range.h"
+#include "render/fluid_field.h"
 #include "render/frame_renderer.h"
+#include "render/view_transform.h"
 
 namespace {
 
@@ -65,6 +67,25 @@ void BM_DrawFrame(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(snapshot.size());
   state.SetItemsProcessed(state.iterations());
 }
+// The fluid style's CPU part alone (no GL): the splat of the 20k dam break into its texel grid,
+// at the scale the 1280×720 frame draws it. Single-threaded, so its CPU time is its real time
+// on an idle core; run with --benchmark_repetitions to see the spread on a shared machine.
+void BM_FluidSplat(benchmark::State& state) {
+  const Snapshot snapshot = dam_break(static_cast<int>(state.range(0)));
+  overtop::render::PhysicalScales scales;
+  scales.height = 0.6;
+  scales.dr0 = snapshot.dr0;
+  const overtop::render::ValueRange range = overtop::render::default_range(Field::Pressure, scales);
+  const overtop::render::ViewTransform view(snapshot.domain_min, snapshot.domain_max, {20, 60, 1240, 560});
+  overtop::render::FluidField field;
+  for (auto _ : state) {
+    field.splat(snapshot, Field::Pressure, range, view);
+    benchmark::DoNotOptimize(field.rgba().data());
+  }
+  state.counters["texels"] = static_cast<double>(field.width()) * field.height();
+}
+BENCHMARK(BM_FluidSplat)->Arg(20000)->Unit(benchmark::kMillisecond);
+
 // Arguments: fluid particles, style (0 particles, 1 fluid).
 BENCHMARK(BM_DrawFrame)->ArgsProduct({{20000, 200000}, {0, 1}})->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 

@@ -112,12 +112,15 @@ void FluidField::splat(const solver::Snapshot& snapshot, solver::Field field, co
     const float t = range_position(values[i], range);
     if (!std::isfinite(t)) continue;
     const float tc = std::clamp(t, 0.0f, 1.0f);
-    for_texels(i, std::max(support, drop_reach), [&](std::size_t at, float d2) {
-      if (d2 < support2) {
-        const float phi = table[static_cast<int>(d2 * to_index)];
-        sum_[at] += phi;
-        sum_t_[at] += phi * tc;
-      }
+    // The kernel over its square without a branch: φ(1) = 0 is the table's last entry, so an
+    // index clamped to it adds nothing outside the support (the loop vectorises); the drop
+    // over its own smaller square.
+    for_texels(i, support, [&](std::size_t at, float d2) {
+      const float phi = table[std::min(static_cast<int>(d2 * to_index), kTableSize)];
+      sum_[at] += phi;
+      sum_t_[at] += phi * tc;
+    });
+    for_texels(i, drop_reach, [&](std::size_t at, float d2) {
       if (d2 < drop_reach * drop_reach) drop_[at] = std::max(drop_[at], disc(drop_r, d2));
     });
   }
