@@ -33,6 +33,28 @@ TEST(GuiScript, ReadsEveryActionAndSkipsCommentsAndBlankLines) {
   EXPECT_EQ(s.actions[20].kind, GuiActionKind::Quit);
 }
 
+// The View panel's style, camera and chart strip, and the panel column's scroll (issue 28).
+TEST(GuiScript, ReadsStyleCameraChartAndScroll) {
+  const GuiScript s = parse_gui_script(
+      "style fluid\ncamera follow front\ncamera whole flume\nchart toe.eta on\nchart gate.volume off\n"
+      "scroll_panels bottom\n",
+      "s.txt");
+  ASSERT_TRUE(s.problems.empty()) << format_problems(s.problems);
+  ASSERT_EQ(s.actions.size(), 6u);
+  EXPECT_EQ(s.actions[0].kind, GuiActionKind::Style);
+  EXPECT_EQ(s.actions[0].text, "fluid");
+  EXPECT_EQ(s.actions[1].kind, GuiActionKind::Camera);
+  EXPECT_EQ(s.actions[1].text, "follow front");
+  EXPECT_EQ(s.actions[2].text, "whole flume");
+  EXPECT_EQ(s.actions[3].kind, GuiActionKind::Chart);
+  EXPECT_EQ(s.actions[3].text, "toe.eta on");
+  EXPECT_EQ(s.actions[5].kind, GuiActionKind::ScrollPanels);
+  const GuiScript bad = parse_gui_script("style smooth\nchart toe.eta\nchart toe maybe\nscroll_panels middle\ncamera\n", "s.txt");
+  ASSERT_EQ(bad.problems.size(), 5u);
+  EXPECT_EQ(format_problem(bad.problems[0]), "s.txt: line 1: expected style particles|fluid, found 'style smooth'");
+  EXPECT_EQ(format_problem(bad.problems[1]), "s.txt: line 2: expected chart PROBE.COLUMN on|off, found 'chart toe.eta'");
+}
+
 TEST(GuiScript, EveryBadLineIsOneProblemWithItsLine) {
   const GuiScript s = parse_gui_script("jump 3\nwait soon\nrange 2 1\nsurface_viscosity maybe\nquit now\n", "s.txt");
   ASSERT_EQ(s.problems.size(), 5u);
