@@ -13,6 +13,8 @@ namespace overtop::render {
 class FollowCamera {
  public:
   explicit FollowCamera(FollowFront spec) : spec_(spec) {}
+  /// A new width, lead or smoothing from the next update on; the centre is kept.
+  void set_spec(const FollowFront& spec) { spec_ = spec; }
 
   /// The region in view at `time` (s) with the front at `front_x` (m, absolute), inside
   /// `bounds` (the whole scene: domain and walls). Starts over (on the front, no easing) on the

@@ -144,6 +144,7 @@ struct FrameRenderer::Impl {
     const Region whole{b.min, b.max};
     if (!spec.follow) return whole;
     while (follow.size() <= k) follow.emplace_back(*spec.follow);
+    follow[k].set_spec(*spec.follow);  // the GUI changes it between frames
     return follow[k].update(s.time, front_position(s, *spec.follow), whole);
   }
 
@@ -276,18 +277,26 @@ void FrameRenderer::draw_side_by_side(const std::vector<const solver::Snapshot*>
 
   if (overlay) {
     overlay->draw_header(list);
+    // Labels sit right above the drawn domain, left-aligned with it, but moved left as far as
+    // the longest line needs to stay in its cell (a camera region narrower than the cell
+    // centres the scene in it); stacked cells share the leftmost of those edges.
+    const bool stacked = n > 1 && cells[0].x == cells[1].x;
+    std::vector<float> label_x(n);
     for (std::size_t k = 0; k < n; ++k) {
-      // Labels sit right above the drawn domain, not at the top of the cell.
+      const Viewport& area = split.areas[k];
+      const Viewport shown = intersect(views[k].domain_rect(), area);
+      float widest = 0.0f;
+      for (const std::string& line : label_lines(k, cells[k])) widest = std::max(widest, overlay->text_width(line));
+      label_x[k] = std::max(area.x, std::min(shown.x, area.x + area.width - widest));
+    }
+    if (stacked) std::fill(label_x.begin(), label_x.end(), *std::min_element(label_x.begin(), label_x.end()));
+    for (std::size_t k = 0; k < n; ++k) {
       const Viewport& area = split.areas[k];
       const ViewTransform& view = views[k];
       const Viewport shown = intersect(view.domain_rect(), area);  // the labels sit on what is fitted
       const auto lines = label_lines(k, cells[k]);
       const float lines_h = overlay->line_px() * lines.size();
-      // Left-aligned with the scene, but moved left as far as the longest line needs to stay
-      // in its cell (a camera region narrower than the cell centres the scene in it).
-      float widest = 0.0f;
-      for (const std::string& line : lines) widest = std::max(widest, overlay->text_width(line));
-      const float x = std::max(area.x, std::min(shown.x, area.x + area.width - widest));
+      const float x = label_x[k];
       overlay->draw_lines(list, {x, shown.y - lines_h, area.x + area.width - x, lines_h}, lines);
       overlay->draw_scale_bar(list, view, intersect(view.to_pixel_rect(snapshots[k]->domain_min, snapshots[k]->domain_max), area));
     }

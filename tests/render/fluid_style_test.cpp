@@ -81,6 +81,30 @@ TEST(FluidStyle, ParticlesStyleWithCameraMatchesGolden) {
   EXPECT_TRUE(matches_golden(frame, "particles_view_pressure_640x360"));
 }
 
+// A follow camera draws what a fixed camera on the region it computes draws: the front's
+// reading (probe "front", column front_x, measured from origin_x) placed 0.2 of the 0.6 m width
+// right of the centre, at the scene's whole height (walls included, [-0.06, 0.62] m), and
+// clamped to the scene's right end when the front nears it.
+TEST(FluidStyle, FollowCameraFramesTheFrontAsAFixedRegionWould) {
+  solver::Snapshot s = tank_snapshot();
+  RenderSpec follow = fluid_spec(solver::Field::Pressure, 640, 360);
+  follow.follow = FollowFront{"front", "front_x", 0.1f, 1.0f, 0.6f, 0.2f, 0.0f};
+  RenderSpec fixed = follow;
+  fixed.follow.reset();
+  auto expect_same = [&](float reading, float x0, float x1) {
+    s.probes = {{"front", "front_x", "m", reading}};
+    Frame a, b;
+    renderer().draw(s, follow, kInfo, a);
+    fixed.view = Region{{x0, -0.06f}, {x1, 0.62f}};
+    renderer().draw(s, fixed, kInfo, b);
+    ASSERT_EQ(a.rgba.size(), b.rgba.size());
+    EXPECT_TRUE(a.rgba == b.rgba) << "front reading " << reading;
+  };
+  expect_same(0.9f, 0.58f, 1.18f);  // front at 1.0 m: centre 0.88 m
+  s.time += 0.04;
+  expect_same(1.45f, 1.06f, 1.66f);  // front at 1.55 m: the window stops at the scene's end
+}
+
 class FluidStyleBare : public ::testing::Test {
  protected:
   void SetUp() override {
