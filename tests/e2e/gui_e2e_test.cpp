@@ -149,6 +149,46 @@ TEST(GuiE2e, ScriptedSessionTogglesSurfaceViscosityAndScreenshotsShowPanelsAndPa
   EXPECT_LT(scene_dark, kHeight / 4);
 }
 
+// The View panel's style, camera and chart strip through a script (issue 28): the dam break
+// split into two members in the fluid style with the surge front's chart under each, the camera
+// then on the gate... which the dam break has not: exit code 2 naming the cameras it has.
+TEST(GuiE2e, StyleCameraAndChartStripFromAScript) {
+  if (!have_program("xvfb-run")) GTEST_SKIP() << "xvfb-run is not installed (scripts/install-deps.sh installs it)";
+  const fs::path dir = scratch_dir("gui_view_panel");
+  fs::create_directories(dir);
+  const fs::path png = dir / "fluid_charts.png";
+  {
+    std::ofstream script(dir / "session.txt");
+    script << "open " << kSource << "/cases/dam_break.json\n"
+           << "split on\nstyle fluid\nchart front.front_x on\ncamera follow front\nscroll_panels bottom\n"
+           << "wait 0.1\n"
+           << "screenshot " << png.string() << "\n"
+           << "camera gate\n"
+           << "quit\n";
+  }
+  const auto [status, log] = run_gui_script(dir, "--set dr0=0.02 --set duration=0.3");
+  ASSERT_TRUE(WIFEXITED(status)) << log;
+  EXPECT_EQ(WEXITSTATUS(status), 2) << log;
+  EXPECT_NE(log.find("session.txt: line 9: expected a camera of this case (whole flume, front, follow front, "
+                     "wall_pressure), found 'gate'"),
+            std::string::npos)
+      << log;
+  ASSERT_TRUE(fs::exists(png)) << log;
+  const Rgb image = decode(png, kWidth, kHeight);
+  ASSERT_EQ(image.width, kWidth);
+  // Two chart strips' time cursors (the chart module's vermilion 213, 94, 0, a thin line that
+  // blends to about 232, 167, 115 on white), one under each member, in the lower half of the
+  // scene column; no colour-map colour (viridis) is that red.
+  auto vermilion = [](const unsigned char* p) { return p[0] > 200 && p[0] - p[2] > 80 && p[1] < 190 && p[1] > p[2]; };
+  int left = 0, right = 0;
+  const int middle = kPanelWidth + (kWidth - kPanelWidth) / 2;
+  for (int y = kHeight / 2; y < kHeight; ++y)
+    for (int x = kPanelWidth; x < kWidth; ++x)
+      if (vermilion(image.at(x, y))) ++(x < middle ? left : right);
+  EXPECT_GT(left, 10) << "no chart cursor under the first member";
+  EXPECT_GT(right, 10) << "no chart cursor under the second member";
+}
+
 // A spacing that leaves the water short of its still level is run, as `run` runs it, with the
 // loader's warning printed once (the restart reloads the same preset). The panel's copy of it
 // is not read here.
