@@ -169,8 +169,8 @@ TEST(PresetLoader, UnknownKeySuggestsClosestKnownKey) {
 
 TEST(PresetLoader, UnknownKeyFarFromAnyListsTheKnownOnes) {
   EXPECT_EQ(problems(load_patched({{"output", {{"bitrate", 5}}}})),
-            "cases/x.json: /output/bitrate: expected a known key (one of \"fps\", \"playback\", \"width\", "
-            "\"height\", \"field\", \"colormap\", \"range\", \"overlay\", \"style\", \"view\", \"title\", "
+            "cases/x.json: /output/bitrate: expected a known key (one of \"fps\", \"playback\", \"size\", "
+            "\"width\", \"height\", \"field\", \"colormap\", \"range\", \"overlay\", \"style\", \"view\", \"title\", "
             "\"caption\", \"charts\", \"video\", \"png\", \"vtk\"), "
             "found \"bitrate\"\n");
 }
