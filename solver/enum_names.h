@@ -37,6 +37,8 @@ inline constexpr std::array kFreeSurfacePressureNames{
     EnumName<FreeSurfacePressure>{FreeSurfacePressure::AtParticle, "particle"}};
 inline constexpr std::array kTurbulenceNames{EnumName<TurbulenceModel>{TurbulenceModel::Sps, "sps"},
                                              EnumName<TurbulenceModel>{TurbulenceModel::None, "none"}};
+inline constexpr std::array kWallDampingNames{EnumName<WallDamping>{WallDamping::None, "none"},
+                                              EnumName<WallDamping>{WallDamping::VanDriest, "van_driest"}};
 inline constexpr std::array kSurfaceCriterionNames{
     EnumName<SurfaceCriterion>{SurfaceCriterion::KernelSum, "kernel_sum"},
     EnumName<SurfaceCriterion>{SurfaceCriterion::PositionDivergence, "position_divergence"}};

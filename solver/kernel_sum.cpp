@@ -5,7 +5,7 @@
 namespace overtop::solver {
 
 void compute_kernel_sum(Particles& p, const NeighborGrid& grid, const SphContext& ctx) {
-  compute_neighbour_sums<true, false>(p, grid, ctx, 0.0);
+  compute_neighbour_sums<true, false>(p, grid, ctx, SpsModel{});
 }
 
 }  // namespace overtop::solver

@@ -8,9 +8,9 @@
 namespace overtop::solver {
 
 template <bool kKernelSum, bool kSps>
-void compute_neighbour_sums(Particles& p, const NeighborGrid& grid, const SphContext& ctx, Real cs) {
+void compute_neighbour_sums(Particles& p, const NeighborGrid& grid, const SphContext& ctx, const SpsModel& sps) {
   const Index n = static_cast<Index>(p.size());
-  const Real l2 = (cs * ctx.dr0) * (cs * ctx.dr0);
+  const Real l2 = (sps.cs * ctx.dr0) * (sps.cs * ctx.dr0);
 #pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
@@ -26,10 +26,13 @@ void compute_neighbour_sums(Particles& p, const NeighborGrid& grid, const SphCon
       const Real vj = p.mass[uj] / p.density[uj];
       const Real f = ctx.kernel.gradient_factor(r);
       if constexpr (kKernelSum) sums.add(vj, rij, r, f, ctx.kernel);
-      if constexpr (kSps) gradient.add(vj, viscous_velocity(p, uj) - vi, rij, f);
+      if constexpr (kSps) {
+        gradient.add(vj, viscous_velocity(p, uj) - vi, rij, f);
+        if (sps.van_driest_a > 0.0 && !is_fluid(p.kind[uj])) gradient.add_wall(r, ctx.dr0);
+      }
     });
     if constexpr (kKernelSum) store_kernel_sum(p, ui, sums);
-    if constexpr (kSps) store_sps_turbulence(p, ui, gradient, l2);
+    if constexpr (kSps) store_sps_turbulence(p, ui, gradient, l2, sps);
   }
 }
 

@@ -35,6 +35,7 @@ enum class PpeSource { DivergenceFree, DensityInvariant, Mixed };
 enum class PpePreconditioner { IncompleteLut, Diagonal };
 enum class FreeSurfacePressure { Extrapolated, AtParticle };
 enum class TurbulenceModel { Sps, None };
+enum class WallDamping { None, VanDriest };
 enum class SurfaceCriterion { KernelSum, PositionDivergence };
 
 struct DensityDiffusionSpec {
@@ -58,6 +59,12 @@ struct ShiftingSpec {
   Real coefficient = 2.0;  // Lind et al. (2012) A in δr = -A h |u| dt ∇C
 };
 
+// Kernel gradient correction of WCSPH's pressure force (kernel_correction.h).
+struct KernelCorrectionSpec {
+  bool enabled = false;
+  Real min_determinant = 0.4;  // det M at or below which L = I (blends to M⁻¹ over 0.2 above)
+};
+
 struct SolverSpec {
   SchemeKind scheme = SchemeKind::Wcsph;
   KernelKind kernel = KernelKind::WendlandC2;
@@ -73,12 +80,16 @@ struct SolverSpec {
   Real nu_water = kWaterViscosity;
   PpeSpec ppe;
   ShiftingSpec shifting;
+  KernelCorrectionSpec kernel_correction;
   Real dt_max = 1e-3;  // s
 };
 
 struct TurbulenceSpec {
   TurbulenceModel model = TurbulenceModel::Sps;
   Real cs = 0.1;
+  // Damping of the Smagorinsky length near walls (issue 26; sps_turbulence.h).
+  WallDamping wall_damping = WallDamping::None;
+  Real van_driest_a = 26.0;  // A⁺ of Van Driest (1956)
 };
 
 struct SurfaceViscositySpec {
@@ -89,6 +100,13 @@ struct SurfaceViscositySpec {
   SurfaceCriterion criterion = SurfaceCriterion::KernelSum;
   Real ramp_full = 0.75;  // λ at or below which the weight is 1
   Real ramp_none = 0.95;  // λ at or above which the weight is 0
+  // The ramp relative to the lattice (issue 26): its ends as fractions f of the way from the
+  // top-row kernel sum (f = 0) to the bulk one (f = 1) of the case's kernel and h/dr0
+  // (lattice_kernel_sums.h), in place of ramp_full and ramp_none. The defaults give the ramp of
+  // [0.75, 0.95] at Wendland C2, h = 1.3 dr0, where C_S = 0.1 was chosen.
+  bool ramp_relative = false;
+  Real ramp_lattice_full = -0.2;
+  Real ramp_lattice_none = 0.72;
   Real divergence_threshold = 1.5;  // ∇·r below which a particle is on the surface
 };
 

@@ -219,6 +219,8 @@ class Checker {
            "a number > 0 (m) when the amplitude is not 0", spec_.initial_wave_length);
     need(spec_.turbulence.cs >= 0.0 && spec_.turbulence.cs <= 1.0, "/turbulence/cs",
          "a number in [0, 1]", spec_.turbulence.cs);
+    need(spec_.turbulence.van_driest_a > 0.0 && spec_.turbulence.van_driest_a <= 1000.0,
+         "/turbulence/van_driest_a", "a number in (0, 1000]", spec_.turbulence.van_driest_a);
   }
 
   void check_solver() {
@@ -241,6 +243,10 @@ class Checker {
     need(s.ppe.mix >= 0.0 && s.ppe.mix <= 1.0, "/solver/ppe/mix", "a number in [0, 1]", s.ppe.mix);
     need(s.shifting.coefficient >= 0.0, "/solver/shifting/coefficient", "a number >= 0",
          s.shifting.coefficient);
+    need(s.kernel_correction.min_determinant >= 0.0 && s.kernel_correction.min_determinant <= 1.0,
+         "/solver/kernel_correction/min_determinant", "a number in [0, 1]", s.kernel_correction.min_determinant);
+    if (s.kernel_correction.enabled && s.scheme == SchemeKind::Isph)
+      add("/solver/kernel_correction/enabled", "false with \"scheme\": \"isph\" (WCSPH only)", "true");
     check_sound_speed();
   }
 
@@ -295,6 +301,11 @@ class Checker {
     if (!(sv.ramp_full >= 0.0 && sv.ramp_full < sv.ramp_none))
       add("/surface_viscosity/ramp", "[lambda_full, lambda_none] with 0 <= lambda_full < lambda_none",
           point(Vec2(sv.ramp_full, sv.ramp_none)));
+    if (sv.ramp_relative && !(sv.ramp_lattice_full < sv.ramp_lattice_none && sv.ramp_lattice_full > -5.0 &&
+                              sv.ramp_lattice_none < 5.0))
+      add("/surface_viscosity/ramp_lattice",
+          "[f_full, f_none] with -5 < f_full < f_none < 5 (0: top-row kernel sum, 1: bulk)",
+          point(Vec2(sv.ramp_lattice_full, sv.ramp_lattice_none)));
     need(sv.divergence_threshold > 0.0 && sv.divergence_threshold <= 2.0,
          "/surface_viscosity/divergence_threshold", "a number in (0, 2]", sv.divergence_threshold);
   }

@@ -15,7 +15,7 @@ namespace overtop::solver {
 // Every stage either scheme runs, in the order a step runs them. WCSPH: paddle, neighbour
 // search, equation of state, wall extrapolation, kernel sum + SPS, surface viscosity, rates, time
 // step, integration (twice for symplectic: its mid-point evaluation repeats the stages from the
-// neighbour search to the rates). ISPH replaces the equation of state and the rates by its
+// neighbour search to the rates). The kernel gradient correction, when on, runs before the rates. ISPH replaces the equation of state and the rates by its
 // free-surface flag, viscous prediction, Poisson assembly and solve, pressure correction and
 // shifting. Output fields run where advance_to stops, not in every step.
 enum class Stage : std::uint8_t {
@@ -25,6 +25,7 @@ enum class Stage : std::uint8_t {
   WallExtrapolation,
   KernelSumSps,
   SurfaceViscosity,
+  KernelCorrection,
   Rates,
   TimeStep,
   FreeSurface,
@@ -44,7 +45,7 @@ inline constexpr std::size_t kStageCount = static_cast<std::size_t>(Stage::Outpu
 // The stages' names in summary.json and the --profile table, in Stage order.
 inline constexpr std::array<std::string_view, kStageCount> kStageNames{
     "paddle",          "neighbour_search",   "equation_of_state", "wall_extrapolation",
-    "kernel_sum_sps",  "surface_viscosity",  "rates",             "time_step",
+    "kernel_sum_sps",  "surface_viscosity",  "kernel_correction", "rates",   "time_step",
     "free_surface",    "viscous_prediction", "poisson_assembly",  "poisson_solve",
     "pressure_correction", "shifting",       "integration",       "damping_zone",
     "probes",          "integrity_check",    "output_fields"};

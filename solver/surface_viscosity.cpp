@@ -1,6 +1,7 @@
 #include "surface_viscosity.h"
 
 #include "kernel_sum.h"
+#include "lattice_kernel_sums.h"
 
 namespace overtop::solver {
 
@@ -20,6 +21,16 @@ void apply_surface_viscosity(Particles& p, const SurfaceViscositySpec& spec, Rea
     p.surface_weight[ui] = w;
     p.nu_effective[ui] = nu_w + p.nu_turbulent[ui] + w * nu_s;
   }
+}
+
+SurfaceViscositySpec resolve_surface_ramp(const SurfaceViscositySpec& spec, const Kernel& kernel, Real dr0) {
+  SurfaceViscositySpec s = spec;
+  if (!spec.ramp_relative) return s;
+  const LatticeKernelSums sums = lattice_kernel_sums(kernel, dr0);
+  const Real span = sums.bulk - sums.top_row;
+  s.ramp_full = sums.top_row + spec.ramp_lattice_full * span;
+  s.ramp_none = sums.top_row + spec.ramp_lattice_none * span;
+  return s;
 }
 
 }  // namespace overtop::solver

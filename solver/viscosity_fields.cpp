@@ -9,8 +9,10 @@ ViscositySettings make_viscosity_settings(const CaseSpec& spec) {
   ViscositySettings s;
   s.nu_water = spec.solver.nu_water;
   s.cs = spec.turbulence.model == TurbulenceModel::Sps ? spec.turbulence.cs : 0.0;
+  s.van_driest_a = spec.turbulence.wall_damping == WallDamping::VanDriest ? spec.turbulence.van_driest_a : 0.0;
   s.nu_s = resolved_surface_viscosity(spec);
-  s.surface = spec.surface_viscosity;
+  s.surface = resolve_surface_ramp(spec.surface_viscosity,
+                                   Kernel(spec.solver.kernel, spec.solver.h_over_dr0 * spec.dr0), spec.dr0);
   s.surface_each_step = spec.surface_viscosity.enabled || spec.solver.scheme == SchemeKind::Isph;
   return s;
 }
@@ -19,11 +21,11 @@ void compute_kernel_sum_and_sps(Particles& p, const NeighborGrid& grid, const Sp
                                 const ViscositySettings& settings) {
   // Without SPS ν_T stays 0 from the initial state; the vorticity waits for an output.
   if (settings.surface_each_step && settings.cs > 0.0)
-    compute_neighbour_sums<true, true>(p, grid, ctx, settings.cs);
+    compute_neighbour_sums<true, true>(p, grid, ctx, sps_model(settings));
   else if (settings.surface_each_step)
     compute_kernel_sum(p, grid, ctx);
   else if (settings.cs > 0.0)
-    compute_sps_turbulence(p, grid, ctx, settings.cs);
+    compute_sps_turbulence(p, grid, ctx, sps_model(settings));
 }
 
 void apply_surface_viscosity(Particles& p, const ViscositySettings& settings) {

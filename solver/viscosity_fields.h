@@ -3,12 +3,14 @@
 // extrapolation, whose ghost velocities the SPS gradient reads): the kernel sum and SPS velocity
 // gradient in one neighbour loop, then surface viscosity, giving ν_E on every fluid particle.
 #include "sph_context.h"
+#include "sps_turbulence.h"
 
 namespace overtop::solver {
 
 struct ViscositySettings {
   Real nu_water;
   Real cs;    // 0 when turbulence is off
+  Real van_driest_a;  // 0 without wall damping of ν_T
   Real nu_s;  // 0 when surface viscosity is off
   SurfaceViscositySpec surface;
   // Whether a step reads the free-surface fields (surface viscosity, ISPH's p = 0). When none
@@ -17,6 +19,7 @@ struct ViscositySettings {
 };
 
 ViscositySettings make_viscosity_settings(const CaseSpec& spec);
+inline SpsModel sps_model(const ViscositySettings& s) { return SpsModel{s.cs, s.van_driest_a, s.nu_water}; }
 
 // The kernel sum (when a step reads the free surface) and ν_T (with SPS), in one neighbour loop
 // when both are on. Reads the walls' extrapolated velocities: extrapolate_wall_state comes first.

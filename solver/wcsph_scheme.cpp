@@ -5,6 +5,7 @@
 
 #include "artificial_viscosity.h"
 #include "density_diffusion.h"
+#include "kernel_correction.h"
 #include "pressure_gradient.h"
 #include "surface_viscosity.h"
 #include "viscous_term.h"
@@ -58,6 +59,10 @@ void WcsphScheme::evaluate(Particles& p, StepProfile& profile) {
   profile.time(Stage::WallExtrapolation, [&] { extrapolate_wall_state(p, grid_, ctx_); });
   profile.time(Stage::KernelSumSps, [&] { compute_kernel_sum_and_sps(p, grid_, ctx_, viscosity_); });
   profile.time(Stage::SurfaceViscosity, [&] { apply_surface_viscosity(p, viscosity_); });
+  if (solver_.kernel_correction.enabled)
+    profile.time(Stage::KernelCorrection, [&] {
+      compute_kernel_correction(p, grid_, ctx_, solver_.kernel_correction.min_determinant, correction_);
+    });
   profile.time(Stage::Rates, [&] { compute_rates(p); });
 }
 
@@ -71,18 +76,25 @@ void WcsphScheme::compute_pressure(Particles& p) const {
   }
 }
 
-// The pair loop is compiled once per viscosity model and density-diffusion switch, so that
-// neither choice is a branch inside it.
+// The pair loop is compiled once per viscosity model, density-diffusion and kernel-correction
+// switch, so that no choice is a branch inside it.
 void WcsphScheme::compute_rates(Particles& p) {
   const bool diffusion = solver_.density_diffusion.enabled && solver_.density_diffusion.delta > 0.0;
   const bool artificial = solver_.viscosity == ViscosityModel::Artificial;
-  if (artificial && diffusion) compute_rates_for<true, true>(p);
-  else if (artificial) compute_rates_for<true, false>(p);
-  else if (diffusion) compute_rates_for<false, true>(p);
-  else compute_rates_for<false, false>(p);
+  if (solver_.kernel_correction.enabled) {
+    if (artificial && diffusion) compute_rates_for<true, true, true>(p);
+    else if (artificial) compute_rates_for<true, false, true>(p);
+    else if (diffusion) compute_rates_for<false, true, true>(p);
+    else compute_rates_for<false, false, true>(p);
+    return;
+  }
+  if (artificial && diffusion) compute_rates_for<true, true, false>(p);
+  else if (artificial) compute_rates_for<true, false, false>(p);
+  else if (diffusion) compute_rates_for<false, true, false>(p);
+  else compute_rates_for<false, false, false>(p);
 }
 
-template <bool kArtificial, bool kDiffusion>
+template <bool kArtificial, bool kDiffusion, bool kCorrected>
 void WcsphScheme::compute_rates_for(Particles& p) {
   const Index n = static_cast<Index>(p.size());
   const Real h = ctx_.kernel.h();
@@ -136,7 +148,11 @@ void WcsphScheme::compute_rates_for(Particles& p) {
         if (fluid_j)
           drho += density_diffusion_rate(delta_h_c0, rhoi, rhoj, rho_hydro_[ui], rho_hydro_[uj],
                                          volume_[uj], r2, ctx_.eta2, F);
-      acc += pressure_acceleration(mj, pi_rho2, p_over_rho2_[uj], grad_w);
+      if constexpr (kCorrected)
+        acc += corrected_pressure_acceleration(mj, pi_rho2, p_over_rho2_[uj], correction_[ui],
+                                               correction_[uj], grad_w);
+      else
+        acc += pressure_acceleration(mj, pi_rho2, p_over_rho2_[uj], grad_w);
       if constexpr (kArtificial) {
         acc += artificial_viscosity_acceleration(mj, solver_.alpha, c0, h, 0.5 * (rhoi + rhoj), rij,
                                                  r2, ctx_.eta2, vi - vj_wall, grad_w);

@@ -29,7 +29,7 @@ class WcsphScheme final : public Scheme {
   void find_neighbours(Particles& p);
   void compute_pressure(Particles& p) const;
   void compute_rates(Particles& p);
-  template <bool kArtificial, bool kDiffusion>
+  template <bool kArtificial, bool kDiffusion, bool kCorrected>
   void compute_rates_for(Particles& p);
   Real next_dt(const Particles& p) const;
   void predict_half_step(Particles& p, Real dt) const;
@@ -45,6 +45,7 @@ class WcsphScheme final : public Scheme {
   std::vector<Real> rho_hydro_;    // scratch: hydrostatic density at each particle's height
   std::vector<Real> p_over_rho2_;  // scratch: p/ρ²
   std::vector<Real> volume_;       // scratch: m/ρ
+  std::vector<Eigen::Matrix<Real, 2, 2>> correction_;  // scratch: kernel correction L (when on)
 };
 
 }  // namespace overtop::solver

@@ -125,6 +125,9 @@ void read_solver(JsonObject root, solver::SolverSpec& s) {
   JsonObject shifting = obj.object("shifting");
   s.shifting.enabled = shifting.boolean("enabled", s.shifting.enabled);
   s.shifting.coefficient = shifting.number("coefficient", s.shifting.coefficient);
+  JsonObject correction = obj.object("kernel_correction");
+  s.kernel_correction.enabled = correction.boolean("enabled", s.kernel_correction.enabled);
+  s.kernel_correction.min_determinant = correction.number("min_determinant", s.kernel_correction.min_determinant);
 }
 
 void read_physics(JsonObject root, solver::CaseSpec& spec) {
@@ -132,6 +135,8 @@ void read_physics(JsonObject root, solver::CaseSpec& spec) {
   JsonObject turbulence = root.object("turbulence");
   spec.turbulence.model = turbulence.choice("model", spec.turbulence.model, kTurbulenceNames);
   spec.turbulence.cs = turbulence.number("cs", spec.turbulence.cs);
+  spec.turbulence.wall_damping = turbulence.choice("wall_damping", spec.turbulence.wall_damping, kWallDampingNames);
+  spec.turbulence.van_driest_a = turbulence.number("van_driest_a", spec.turbulence.van_driest_a);
 
   SurfaceViscositySpec& sv = spec.surface_viscosity;
   JsonObject obj = root.object("surface_viscosity");
@@ -140,9 +145,20 @@ void read_physics(JsonObject root, solver::CaseSpec& spec) {
   sv.coefficient = obj.optional_number("coefficient");
   sv.reference_depth = obj.number("reference_depth", sv.reference_depth);
   sv.criterion = obj.choice("criterion", sv.criterion, kSurfaceCriterionNames);
-  Point ramp = obj.point("ramp", {sv.ramp_full, sv.ramp_none});
-  sv.ramp_full = ramp[0];
-  sv.ramp_none = ramp[1];
+  // "ramp_lattice" (issue 26) replaces the absolute "ramp"; then the resolved preset has no "ramp".
+  if (const std::optional<Point> lattice = obj.optional_point("ramp_lattice")) {
+    if (obj.has("ramp")) {
+      obj.add_problem("ramp_lattice", "\"ramp\" or \"ramp_lattice\", not both", "both");
+      obj.point("ramp", {sv.ramp_full, sv.ramp_none});
+    }
+    sv.ramp_relative = true;
+    sv.ramp_lattice_full = (*lattice)[0];
+    sv.ramp_lattice_none = (*lattice)[1];
+  } else {
+    Point ramp = obj.point("ramp", {sv.ramp_full, sv.ramp_none});
+    sv.ramp_full = ramp[0];
+    sv.ramp_none = ramp[1];
+  }
   sv.divergence_threshold = obj.number("divergence_threshold", sv.divergence_threshold);
 
   JsonObject wave = root.object("initial_wave");
