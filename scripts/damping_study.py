@@ -65,7 +65,9 @@ def standing(run):
     T = 2 * math.pi / math.sqrt(G * k * math.tanh(k * d))
     peaks = []
     n = int(tl[-1] / (0.5 * T))
-    for m in range(n + 1):
+    # From the first half period on: t = 0 reads the lattice's quantised initial surface, and the
+    # first swing carries the start-up transient (the first extremum is 6 % above it at d/dr0 = 10).
+    for m in range(1, n + 1):
         tc = m * 0.5 * T
         window = [(abs(e), t) for t, e in zip(tl, eta) if abs(t - tc) <= 0.25 * T]
         if window:
@@ -77,7 +79,10 @@ def standing(run):
     slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
     gamma = -slope
     lamb = 2 * nu * k * k
-    return peaks[0][1], peaks[-1][1], peaks[-1][0], gamma, gamma / lamb
+    crossings = [tl[i - 1] + (tl[i] - tl[i - 1]) * eta[i - 1] / (eta[i - 1] - eta[i])
+                 for i in range(1, len(tl)) if (eta[i - 1] > 0) != (eta[i] > 0)]
+    period = 2 * (crossings[-1] - crossings[0]) / (len(crossings) - 1)
+    return peaks[0][1], peaks[-1][1], peaks[-1][0], gamma, gamma / lamb, period / T - 1
 
 
 def regular(run):
@@ -99,9 +104,11 @@ def regular(run):
 def main():
     kind, runs = sys.argv[1], [Path(a) for a in sys.argv[2:]]
     for run in runs:
+        if not (run / "summary.json").is_file():
+            continue  # unfinished or not a run folder
         if kind == "standing":
-            a0, a1, t1, gamma, ratio = standing(run)
-            print(f"| {run.name} | {a0:.5f} | {a1:.5f} at {t1:.2f} s | {gamma:.4f} | {ratio:.0f} |")
+            a0, a1, t1, gamma, ratio, dT = standing(run)
+            print(f"| {run.name} | {a0:.5f} | {a1:.5f} at {t1:.2f} s | {gamma:.4f} | {ratio:.0f} | {100 * dT:+.2f} % |")
         else:
             hs, loss, Lw = regular(run)
             print(f"| {run.name} | " + " | ".join(f"{hs[g]:.5f} ({100 * (hs[g] / 0.01 - 1):+.1f} %)" for g in ("g1", "g3", "g4"))

@@ -291,6 +291,11 @@ bool JsonObject::is_string(std::string_view key) {
   return value && value->is_string();
 }
 
+bool JsonObject::is_null(std::string_view key) {
+  const json* value = find(key);
+  return value && value->is_null();
+}
+
 bool JsonObject::require(std::string_view key, std::string_view expected) {
   if (has(key)) return true;
   // Inside an object that is itself missing or wrong, that one problem says it all.

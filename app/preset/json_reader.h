@@ -98,6 +98,8 @@ class JsonObject {
   bool has(std::string_view key);
   /// Whether `key` holds a string (for keys that take a name or an object).
   bool is_string(std::string_view key);
+  /// Whether `key` holds null (for optional keys that `--set key=null` switches back off).
+  bool is_null(std::string_view key);
   /// Like has(), but a problem "expected <expected>, found nothing" when absent (unless this
   /// object is itself absent or not an object).
   bool require(std::string_view key, std::string_view expected);

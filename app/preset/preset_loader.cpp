@@ -146,7 +146,9 @@ void read_physics(JsonObject root, solver::CaseSpec& spec) {
   sv.reference_depth = obj.number("reference_depth", sv.reference_depth);
   sv.criterion = obj.choice("criterion", sv.criterion, kSurfaceCriterionNames);
   // "ramp_lattice" (issue 26) replaces the absolute "ramp"; then the resolved preset has no "ramp".
-  if (const std::optional<Point> lattice = obj.optional_point("ramp_lattice")) {
+  // null, as `--set surface_viscosity.ramp_lattice=null` gives, is the same as absent.
+  const bool lattice_off = obj.is_null("ramp_lattice");
+  if (const std::optional<Point> lattice = lattice_off ? std::nullopt : obj.optional_point("ramp_lattice")) {
     if (obj.has("ramp")) {
       obj.add_problem("ramp_lattice", "\"ramp\" or \"ramp_lattice\", not both", "both");
       obj.point("ramp", {sv.ramp_full, sv.ramp_none});

@@ -52,6 +52,21 @@ TEST(FidelityKeys, AreRead) {
   EXPECT_EQ(r.preset->spec.solver.kernel_correction.min_determinant, 0.5);
 }
 
+TEST(FidelityKeys, NullRampLatticeIsTheAbsoluteRamp) {
+  // How a run gets the absolute ramp back on a preset that sets ramp_lattice.
+  const LoadResult r = load_patched({{"surface_viscosity", {{"ramp_lattice", {-0.2, 0.72}}}}});
+  ASSERT_TRUE(r.ok()) << problems(r);
+  std::ifstream in(fs::path(OVERTOP_SOURCE_DIR) / "tests/app/data/minimal.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  json doc = json::parse(text.str());
+  doc["surface_viscosity"] = {{"ramp_lattice", {-0.2, 0.72}}};
+  const LoadResult off = load_preset_text(doc.dump(2), "cases/x.json", {"surface_viscosity.ramp_lattice=null"});
+  ASSERT_TRUE(off.ok()) << problems(off);
+  EXPECT_FALSE(off.preset->spec.surface_viscosity.ramp_relative);
+  EXPECT_EQ(off.preset->resolved["surface_viscosity"]["ramp"], json::array({0.75, 0.95}));
+}
+
 TEST(FidelityKeys, BadValuesNameTheirPath) {
   EXPECT_EQ(problems(load_patched({{"surface_viscosity", {{"ramp_lattice", {0.8, 0.2}}}}})),
             "cases/x.json: /surface_viscosity/ramp_lattice: expected [f_full, f_none] with -5 < f_full < f_none < 5 "
