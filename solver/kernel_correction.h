@@ -9,7 +9,9 @@
 // splash or a lone particle near 0. Full correction there amplifies the one-sided sums
 // by 2×. So L_i blends from I at det ≤ min_determinant to M_i⁻¹ at det ≥ min_determinant + 0.2:
 // the default 0.4 leaves the top row of a flat surface uncorrected and corrects the rows under
-// it, which is where Schulze et al. (2025) find the correction pays for waves.
+// it. Schulze et al. (2025) apply the correction in a surface layer only, to save its cost; here
+// it is computed for every fluid particle (in the bulk L ≈ I, so that restriction would change
+// the result little): simpler, and the cost is measured (docs/performance.md).
 #include <vector>
 
 #include "sph_context.h"
