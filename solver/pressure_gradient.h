@@ -10,9 +10,9 @@ inline Vec2 pressure_acceleration(Real mj, Real pi_over_rhoi2, Real pj_over_rhoj
 }
 
 // With the kernel gradient correction (kernel_correction.h): each particle's pressure is taken
-// with its own L, −Σ m_j (p_i/ρ_i² L_i + p_j/ρ_j² L_j) ∇_iW_ij, the form of SPHinXsys's
-// corrected pressure relaxation (Zhang, Rezavand & Hu 2021): still antisymmetric in i and j, so
-// momentum stays conserved pairwise, and the plain form where L = I.
+// with its own L, −Σ m_j (p_i/ρ_i² L_i + p_j/ρ_j² L_j) ∇_iW_ij, as SPHinXsys's kernel-corrected
+// pressure relaxation pairs p_i B_i + p_j B_j: still antisymmetric in i and j, so momentum stays
+// conserved pairwise, and the plain form where L = I.
 inline Vec2 corrected_pressure_acceleration(Real mj, Real pi_over_rhoi2, Real pj_over_rhoj2,
                                             const Eigen::Matrix<Real, 2, 2>& li,
                                             const Eigen::Matrix<Real, 2, 2>& lj, const Vec2& grad_w) {
