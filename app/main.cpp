@@ -187,9 +187,15 @@ int main(int argc, char** argv) {
 
   CLI::App* run = app.add_subcommand("run", "Run a preset into a run folder (out/<name>/)");
   std::string preset;
-  run->add_option("preset", preset, "Preset JSON file (see cases/)")->required();
-  run->add_option("--out", out_dir, "Run folder (default out/<name>/, numbered if it exists)");
-  run->add_flag("--overwrite", options.overwrite, "Allow --out to name a folder that is not empty");
+  std::string resume_dir;
+  CLI::Option* preset_option = run->add_option("preset", preset, "Preset JSON file (see cases/)");
+  CLI::Option* out_option = run->add_option("--out", out_dir, "Run folder (default out/<name>/, numbered if it exists)");
+  CLI::Option* overwrite_option =
+      run->add_flag("--overwrite", options.overwrite, "Allow --out to name a folder that is not empty");
+  CLI::Option* resume_option = run->add_option(
+      "--resume", resume_dir,
+      "Continue the stopped run in this run folder from its restart.bin (preset: the folder's resolved.json)");
+  resume_option->excludes(out_option)->excludes(overwrite_option);
   run->add_option("--set", sets, "Override a preset value: key.path=value (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 256));
   run->add_flag("--quiet", options.quiet, "No progress line");
@@ -278,6 +284,16 @@ int main(int argc, char** argv) {
   }
 #endif
   if (*check) return check_presets(check_files, sets);
-  if (*run) return run_preset(preset, sets, options);
+  if (*run) {
+    if (!*resume_option && !*preset_option) {
+      std::cerr << "overtop run: a preset file is required (or --resume RUN_FOLDER); see overtop run --help\n";
+      return kExitBadInput;
+    }
+    if (*resume_option) {
+      options.resume = resume_dir;
+      if (!*preset_option) preset = (std::filesystem::path(resume_dir) / "resolved.json").string();
+    }
+    return run_preset(preset, sets, options);
+  }
   return kExitBadInput;
 }

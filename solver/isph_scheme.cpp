@@ -278,4 +278,16 @@ void IsphScheme::restore_start_of_step(Particles& p) {
   }
 }
 
+// The grid, the Poisson system and the warm start are rebuilt from the particles at every step
+// (find_neighbours copies p.pressure), so only the once-only conversion is state.
+void IsphScheme::save_state(StateWriter& w) const {
+  w.put_tag("ISPH");
+  w.put(incompressible_);
+}
+
+void IsphScheme::restore_state(StateReader& r) {
+  r.expect_tag("ISPH", "ISPH scheme");
+  r.get(incompressible_);
+}
+
 }  // namespace overtop::solver

@@ -22,6 +22,8 @@ class IsphScheme final : public Scheme {
   // correction, move, shifting.
   StepReport step(State& state, StepProfile& profile) override;
   void update_output_fields(State& state) override;
+  void save_state(StateWriter& w) const override;
+  void restore_state(StateReader& r) override;
 
   const SphContext& context() const { return ctx_; }
 

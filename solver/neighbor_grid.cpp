@@ -93,4 +93,46 @@ bool NeighborGrid::lists_cover(const std::vector<Vec2>& positions, Real support)
   return moved2 < half_skin * half_skin;
 }
 
+void NeighborGrid::save_state(StateWriter& w) const {
+  w.put_tag("GRID");
+  w.put(lo_);
+  w.put(cell_);
+  w.put(full_);
+  w.put(offset_);
+  w.put(nx_);
+  w.put(ny_);
+  w.put_vector(cell_start_);
+  w.put_vector(cell_index_);
+  w.put_vector(list_start_);
+  w.put_vector(list_);
+  w.put_vector(listed_at_);
+  w.put(list_radius_);
+  w.put(has_lists_);
+}
+
+void NeighborGrid::restore_state(StateReader& r) {
+  r.expect_tag("GRID", "neighbour grid");
+  r.get(lo_);
+  r.get(cell_);
+  r.get(full_);
+  r.get(offset_);
+  r.get(nx_);
+  r.get(ny_);
+  r.get_vector(cell_start_);
+  r.get_vector(cell_index_);
+  r.get_vector(list_start_);
+  r.get_vector(list_);
+  r.get_vector(listed_at_);
+  r.get(list_radius_);
+  r.get(has_lists_);
+  if (nx_ < 1 || ny_ < 1 || cell_start_.size() != static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1 ||
+      (has_lists_ && list_start_.size() != listed_at_.size() + 1))
+    r.fail("inconsistent cell or list sizes");
+  for (Index c : cell_start_)
+    if (c < 0 || static_cast<std::size_t>(c) > cell_index_.size()) r.fail("a cell start out of range");
+  if (has_lists_)
+    for (std::uint32_t k : list_start_)
+      if (k > list_.size()) r.fail("a list start out of range");
+}
+
 }  // namespace overtop::solver

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "state_archive.h"
 #include "types.h"
 
 namespace overtop::solver {
@@ -57,6 +58,11 @@ class NeighborGrid {
     const auto ui = static_cast<std::size_t>(i);
     for (std::size_t k = list_start_[ui]; k < list_start_[ui + 1]; ++k) f(list_[k]);
   }
+
+  // The cells and the kept lists: WCSPH keeps lists over steps, and a rebuild at another step
+  // would visit the same pairs in another order (another rounding), so a restart restores them.
+  void save_state(StateWriter& w) const;
+  void restore_state(StateReader& r);
 
  private:
   // The cell of coordinate v along axis d in the whole [lo, hi] lattice, clamped to it (a

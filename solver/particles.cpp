@@ -10,8 +10,8 @@ namespace overtop::solver {
 namespace {
 
 // Every per-particle array, so that resize/permute/remove cannot forget one.
-template <class F>
-void for_each_field(Particles& p, F&& f) {
+template <class P, class F>
+void for_each_field(P& p, F&& f) {
   f(p.position); f(p.velocity); f(p.density); f(p.mass); f(p.kind); f(p.id);
   f(p.pressure); f(p.wall_velocity); f(p.prescribed_velocity); f(p.prescribed_acceleration);
   f(p.kernel_sum); f(p.position_divergence); f(p.surface_weight);
@@ -70,6 +70,19 @@ void Particles::remove_if(const std::vector<char>& flag) {
       if (!flag[i]) v[w++] = v[i];
     v.resize(w);
   });
+}
+
+void Particles::save_state(StateWriter& w) const {
+  w.put_tag("PRTC");
+  for_each_field(*this, [&w](const auto& v) { w.put_vector(v); });
+}
+
+void Particles::restore_state(StateReader& r) {
+  r.expect_tag("PRTC", "particles");
+  for_each_field(*this, [&r](auto& v) { r.get_vector(v); });
+  bool same = true;
+  for_each_field(*this, [&](const auto& v) { same = same && v.size() == position.size(); });
+  if (!same) r.fail("particle arrays of different lengths");
 }
 
 }  // namespace overtop::solver

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "snapshot.h"
+#include "state_archive.h"
 #include "types.h"
 
 namespace overtop::solver {
@@ -47,6 +48,11 @@ struct Particles {
   void permute(const std::vector<Index>& order);
   // Drop particles whose flag is set; keeps relative order.
   void remove_if(const std::vector<char>& flag);
+  /// Every array, derived ones too: a step may read what the last one left (warm starts, the
+  /// Verlet integrator's previous values), so a restart restores them all.
+  void save_state(StateWriter& w) const;
+  /// Throws RestartError when the arrays read back differ in length.
+  void restore_state(StateReader& r);
 };
 
 inline bool is_fluid(ParticleKind k) { return k == ParticleKind::Fluid; }

@@ -298,4 +298,34 @@ WallSpec paddle_wall(const CaseSpec& spec) {
   return w;
 }
 
+void PistonPaddle::save_state(StateWriter& w) const {
+  w.put_tag("PADL");
+  w.put(eta_filtered_);
+  w.put(correction_x_);
+  w.put(correction_u_);
+  w.put(correction_a_);
+  w.put(filter_started_);
+  w.put<std::uint64_t>(history_.size());
+  for (const auto& [t, eta] : history_) {
+    w.put(t);
+    w.put(eta);
+  }
+}
+
+void PistonPaddle::restore_state(StateReader& r) {
+  r.expect_tag("PADL", "paddle absorption");
+  r.get(eta_filtered_);
+  r.get(correction_x_);
+  r.get(correction_u_);
+  r.get(correction_a_);
+  r.get(filter_started_);
+  const auto n = r.get<std::uint64_t>();
+  if (n > (1u << 28)) r.fail("an absorption history longer than any run keeps");
+  history_.clear();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const Real t = r.get<Real>();
+    history_.emplace_back(t, r.get<Real>());
+  }
+}
+
 }  // namespace overtop::solver

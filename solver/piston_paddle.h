@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "spec.h"
+#include "state_archive.h"
 #include "wave_spectrum.h"
 
 namespace overtop::solver {
@@ -55,6 +56,10 @@ class PistonPaddle {
   /// Full stroke S (m) of the target (regular: the steady stroke; solitary: Goring's 2H/(κd)).
   Real stroke() const { return stroke_; }
   const std::vector<WaveComponent>& components() const { return components_; }
+
+  /// The absorption state (filter, correction, delay line): what absorb() carries between steps.
+  void save_state(StateWriter& w) const;
+  void restore_state(StateReader& r);
 
  private:
   PaddleMotion regular(Real t) const;

@@ -18,6 +18,10 @@ class Scheme {
   // Brings the output-only fields (update_output_fields) up to the current positions. It sorts
   // the particles as the next step would, so the steps that follow are the same as without it.
   virtual void update_output_fields(State& state) = 0;
+  /// What the scheme carries from one step to the next beyond the State (kept neighbour lists,
+  /// a once-only conversion done or not), for restart files.
+  virtual void save_state(StateWriter& w) const = 0;
+  virtual void restore_state(StateReader& r) = 0;
 };
 
 std::unique_ptr<Scheme> make_scheme(const CaseSpec& spec, const State& initial);

@@ -65,7 +65,10 @@ StepReport Simulation::step_stages() {
   if (report.ok() && spec_.damping_zone.enabled)
     profile_.time(Stage::DampingZone,
                   [&] { apply_damping_zone(state_.particles, spec_.damping_zone, state_.last_dt); });
-  if (!integrity_) integrity_ = std::make_unique<IntegrityCheck>(spec_, state_.last_dt);
+  if (!integrity_) {
+    first_dt_ = state_.last_dt;
+    integrity_ = std::make_unique<IntegrityCheck>(spec_, first_dt_);
+  }
   if (!report.ok()) return report;
   profile_.time(Stage::Probes, [&] {
     for (auto& probe : probes_) probe->observe(state_);
@@ -159,6 +162,54 @@ void Simulation::fill_snapshot(Snapshot& out) const {
     out.walls.push_back(std::move(line));
   }
   out.probes.clear();
+}
+
+std::string Simulation::save_state() const {
+  StateWriter w;
+  w.put_tag("SIMU");
+  w.put(state_.time);
+  w.put(state_.step);
+  w.put(state_.last_dt);
+  w.put(state_.removed);
+  state_.particles.save_state(w);
+  scheme_->save_state(w);
+  w.put(paddle_ != nullptr);
+  if (paddle_) {
+    paddle_->save_state(w);
+    w.put(paddle_now_);
+    w.put(paddle_eta_);
+  }
+  w.put<std::uint64_t>(probes_.size());
+  for (const auto& probe : probes_) probe->save_state(w);
+  w.put(first_dt_);
+  w.put(profile_);
+  w.put_tag("END.");
+  return w.bytes();
+}
+
+void Simulation::restore_state(std::string_view bytes) {
+  StateReader r(bytes);
+  r.expect_tag("SIMU", "simulation");
+  r.get(state_.time);
+  r.get(state_.step);
+  r.get(state_.last_dt);
+  r.get(state_.removed);
+  state_.particles.restore_state(r);
+  scheme_->restore_state(r);
+  if (r.get<bool>() != (paddle_ != nullptr)) r.fail("a paddle where the case has none, or none where it has one");
+  if (paddle_) {
+    paddle_->restore_state(r);
+    r.get(paddle_now_);
+    r.get(paddle_eta_);
+  }
+  if (r.get<std::uint64_t>() != probes_.size()) r.fail("another number of probes than the case has");
+  for (auto& probe : probes_) probe->restore_state(r);
+  r.get(first_dt_);
+  r.get(profile_);
+  r.expect_tag("END.", "end of simulation state");
+  if (!r.at_end()) r.fail("bytes after the end of the simulation state");
+  integrity_.reset();
+  if (first_dt_ > 0.0) integrity_ = std::make_unique<IntegrityCheck>(spec_, first_dt_);
 }
 
 }  // namespace overtop::solver

@@ -2,6 +2,8 @@
 // A running case: owns the State, the Scheme and the probes. What programs drive.
 #include <atomic>
 #include <memory>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "integrity_check.h"
@@ -59,6 +61,15 @@ class Simulation {
   const StepProfile& profile() const { return profile_; }
   void fill_snapshot(Snapshot& out) const;
 
+  /// Everything later steps read, in binary (state_archive.h): the particles with every array,
+  /// clock and counters, the scheme's kept lists, the paddle's absorption state, each probe's
+  /// accumulators, the integrity check's dt floor and the profile. Wrap it with encode_restart.
+  std::string save_state() const;
+  /// Continues from save_state's bytes: this Simulation must have been built from the same
+  /// spec (the restart file's case hash says so). Throws RestartError on bytes that do not fit.
+  /// The steps that follow are the same, bit for bit, as those after save_state.
+  void restore_state(std::string_view bytes);
+
  private:
   CaseSpec spec_;
   State state_;
@@ -80,6 +91,7 @@ class Simulation {
   std::vector<Vec2> paddle_rest_;  // rest position by particle id (paddle particles only)
   PaddleMotion paddle_now_;
   Real paddle_eta_ = 0.0;
+  Real first_dt_ = 0.0;  // the first step's dt, which sets the integrity check's dt floor
   Real still_level_ = 0.0;
 };
 

@@ -241,4 +241,14 @@ void WcsphScheme::verlet_update(Particles& p, Real dt, bool euler) const {
   }
 }
 
+void WcsphScheme::save_state(StateWriter& w) const {
+  w.put_tag("WCSP");
+  grid_.save_state(w);
+}
+
+void WcsphScheme::restore_state(StateReader& r) {
+  r.expect_tag("WCSP", "WCSPH scheme");
+  grid_.restore_state(r);
+}
+
 }  // namespace overtop::solver

@@ -18,6 +18,8 @@ class WcsphScheme final : public Scheme {
   // the mid-point, corrector; Verlet: one update).
   StepReport step(State& state, StepProfile& profile) override;
   void update_output_fields(State& state) override;
+  void save_state(StateWriter& w) const override;
+  void restore_state(StateReader& r) override;
 
   const SphContext& context() const { return ctx_; }
 

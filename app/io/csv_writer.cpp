@@ -18,6 +18,21 @@ CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::s
   append(line + "\n");
 }
 
+CsvWriter::CsvWriter(const std::filesystem::path& path, std::int64_t bytes) : path_(path), complete_bytes_(bytes) {
+  auto fail = [&](const std::string& reason) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error("cannot continue '" + path.string() + "': " + reason);
+  };
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd_ < 0) fail(std::strerror(errno));
+  const off_t end = ::lseek(fd_, 0, SEEK_END);
+  if (end < 0) fail(std::strerror(errno));
+  if (end < bytes)
+    fail("it holds " + std::to_string(end) + " bytes, the restart file expects at least " + std::to_string(bytes));
+  if (::ftruncate(fd_, bytes) != 0 || ::lseek(fd_, bytes, SEEK_SET) != bytes) fail(std::strerror(errno));
+}
+
 CsvWriter::~CsvWriter() {
   if (fd_ >= 0) ::close(fd_);
 }

@@ -13,6 +13,10 @@ class CsvWriter {
   /// Throws std::runtime_error "cannot write 'PATH': REASON" when the file cannot be created or
   /// its header written.
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& header);
+  /// Continues a file this class wrote (a resumed run): cuts it back to its first `bytes` (its
+  /// length when the restart file was written; rows written after that are written again) and
+  /// appends. Throws "cannot continue 'PATH': REASON" when it is missing or shorter.
+  CsvWriter(const std::filesystem::path& path, std::int64_t bytes);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
@@ -22,6 +26,8 @@ class CsvWriter {
   // and cuts the file back to its last complete row, so that the rows before stay readable.
   void row(const std::vector<double>& values);
   const std::filesystem::path& path() const { return path_; }
+  /// Length of the file up to its last complete row.
+  std::int64_t bytes() const { return complete_bytes_; }
 
  private:
   void append(const std::string& line);

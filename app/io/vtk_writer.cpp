@@ -166,7 +166,8 @@ std::string vtp_name(std::size_t index) { return fmt::format("particles_{:06d}.v
 
 }  // namespace
 
-VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path run_dir) : run_dir_(std::move(run_dir)) {
+VtkSeriesWriter::VtkSeriesWriter(std::filesystem::path run_dir, std::vector<double> earlier_times)
+    : run_dir_(std::move(run_dir)), times_(std::move(earlier_times)) {
   std::error_code ec;
   std::filesystem::create_directories(run_dir_ / "vtk", ec);
   if (ec) throw io_error("cannot create VTK folder", run_dir_ / "vtk", ec.value());

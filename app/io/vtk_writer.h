@@ -18,8 +18,9 @@ namespace overtop::app {
 /// collection lists every file written. I/O failures throw std::runtime_error naming the path.
 class VtkSeriesWriter {
  public:
-  /// Creates `run_dir/vtk/`.
-  explicit VtkSeriesWriter(std::filesystem::path run_dir);
+  /// Creates `run_dir/vtk/`. A resumed run passes the times of the files its earlier part wrote:
+  /// numbering goes on after them and the collection lists them first.
+  explicit VtkSeriesWriter(std::filesystem::path run_dir, std::vector<double> earlier_times = {});
 
   /// Writes the next .vtp file and updates particles.pvd.
   void write(const solver::Snapshot& snapshot);

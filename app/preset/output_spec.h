@@ -19,6 +19,9 @@ struct OutputSpec {
   bool video = true;
   bool png = false;
   bool vtk = false;
+  // Simulated seconds between restart files (restart.bin, for `run --resume`); 0: only when
+  // the run is stopped by Ctrl-C or SIGTERM.
+  double checkpoint_every = 0.0;
   std::string title;    // overlay's first line; empty: case · scheme · surface viscosity
   std::string caption;  // under the colour bar; default: the description's first clause
   // The video's chart strip: each a probe's column, e.g. {"gate", "volume", "m3/m"}.

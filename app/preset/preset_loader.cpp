@@ -402,6 +402,9 @@ void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out)
   out.video = obj.boolean("video", out.video);
   out.png = obj.boolean("png", out.png);
   out.vtk = obj.boolean("vtk", out.vtk);
+  out.checkpoint_every = obj.number("checkpoint_every", out.checkpoint_every);
+  need(obj, "checkpoint_every", out.checkpoint_every >= 0.0 && std::isfinite(out.checkpoint_every),
+       "a number >= 0 (simulated seconds between restart files; 0: only at Ctrl-C/SIGTERM)", out.checkpoint_every);
 }
 
 void read_preset(JsonObject root, const std::string& default_name, const std::filesystem::path& preset_dir,

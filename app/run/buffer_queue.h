@@ -21,7 +21,7 @@ template <class T>
 class BufferQueue {
  public:
   /// A pool of `capacity` default-constructed buffers.
-  explicit BufferQueue(std::size_t capacity) {
+  explicit BufferQueue(std::size_t capacity) : capacity_(capacity) {
     for (std::size_t i = 0; i < capacity; ++i) free_.push_back(std::make_unique<T>());
   }
   BufferQueue(const BufferQueue&) = delete;
@@ -100,6 +100,13 @@ class BufferQueue {
     }
     changed_.notify_all();
   }
+  /// Producer: waits until the consumer has given back every buffer pushed (a restart file
+  /// written now then matches the frames on disk). False when abandoned.
+  bool wait_until_consumed() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return abandoned_ || free_.size() == capacity_; });
+    return !abandoned_;
+  }
   /// Wakes a producer waiting in acquire() to look at its `give_way` flag again. Taking the
   /// mutex first orders this after the flag was raised, so the wake-up cannot be missed.
   void wake() {
@@ -115,6 +122,7 @@ class BufferQueue {
     return buffer;
   }
 
+  std::size_t capacity_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::vector<std::unique_ptr<T>> free_;

@@ -15,10 +15,20 @@
 
 namespace overtop::app {
 
+void append_chart_samples(const OutputSpec& out, double time, const std::vector<solver::ProbeReading>& readings,
+                          std::vector<render::StripSeries>& series) {
+  for (std::size_t k = 0; k < series.size() && k < out.charts.size(); ++k)
+    for (const solver::ProbeReading& r : readings)
+      if (r.name == out.charts[k].probe && r.label == out.charts[k].column) {
+        series[k].t.push_back(time);
+        series[k].value.push_back(r.value);
+      }
+}
+
 RenderThread::RenderThread(FrameJob job, SnapshotQueue& queue) : RenderThread(std::move(job), {&queue}) {}
 
 RenderThread::RenderThread(FrameJob job, std::vector<SnapshotQueue*> queues)
-    : job_(std::move(job)), queues_(std::move(queues)) {
+    : job_(std::move(job)), queues_(std::move(queues)), frames_(job_.first_frame) {
   if (queues_.empty() || queues_.size() != job_.overlays.size())
     throw std::invalid_argument("RenderThread: one overlay per queue, at least one queue");
   if (job_.output.vtk && queues_.size() != 1)
@@ -77,7 +87,7 @@ void RenderThread::run() {
       warning_ = encoder->warning();
     }
     if (out.png) std::filesystem::create_directories(job_.run_dir / "frames");
-    if (out.vtk) vtk.emplace(job_.run_dir);
+    if (out.vtk) vtk.emplace(job_.run_dir, job_.earlier_times);
   } catch (...) {
     std::lock_guard lock(mutex_);
     error_ = std::current_exception();
@@ -100,6 +110,10 @@ void RenderThread::run() {
       strip.series.push_back({fmt::format("{}: {} [{}]", c.probe, render::column_symbol(c.column),
                                           render::typeset_unit(c.unit)),
                               {}, {}});
+    for (std::size_t k = 0; k < strip.series.size() && k < job_.earlier_charts.size(); ++k) {
+      strip.series[k].t = job_.earlier_charts[k].t;
+      strip.series[k].value = job_.earlier_charts[k].value;
+    }
     std::vector<std::unique_ptr<solver::Snapshot>> taken(queues_.size());
     std::vector<const solver::Snapshot*> drawn(queues_.size());
     auto give_back = [&] {
@@ -120,12 +134,7 @@ void RenderThread::run() {
         break;
       }
       if (renderer) {
-        for (std::size_t k = 0; k < strip.series.size(); ++k)
-          for (const solver::ProbeReading& r : drawn[0]->probes)
-            if (r.name == out.charts[k].probe && r.label == out.charts[k].column) {
-              strip.series[k].t.push_back(drawn[0]->time);
-              strip.series[k].value.push_back(r.value);
-            }
+        append_chart_samples(out, drawn[0]->time, drawn[0]->probes, strip.series);
         if (job_.grid) draw_grid(*renderer, drawn, frame);
         else if (drawn.size() == 1)
           renderer->draw(*drawn[0], job_.render, job_.overlays[0], frame, strip.series.empty() ? nullptr : &strip);

@@ -15,6 +15,7 @@
 
 #include "app/preset/output_spec.h"
 #include "app/run/buffer_queue.h"
+#include "render/chart_strip.h"
 #include "render/frame.h"
 #include "render/frame_grid.h"
 #include "render/render_spec.h"
@@ -39,7 +40,18 @@ struct FrameJob {
   // Set: each queue's snapshot is drawn alone into its tile of this grid (compare members too
   // many to draw side by side); unset: all of them side by side.
   std::optional<render::FrameGrid> grid = std::nullopt;
+  // A resumed run (`run --resume`): the frames before are on disk already, so PNG and VTK
+  // numbering go on from `first_frame`, the VTK collection lists `earlier_times` (s) first, and
+  // the chart strip starts with `earlier_charts` (t and value of each series, in chart order).
+  int first_frame = 0;
+  std::vector<double> earlier_times = {};
+  std::vector<render::StripSeries> earlier_charts = {};
 };
+
+/// Adds the read-outs a snapshot at `time` (s) carries to the chart series they feed, as the
+/// frames' chart strip does: run_case keeps the same series for a restart file.
+void append_chart_samples(const OutputSpec& out, double time, const std::vector<solver::ProbeReading>& readings,
+                          std::vector<render::StripSeries>& series);
 
 class RenderThread {
  public:
@@ -54,6 +66,7 @@ class RenderThread {
 
   // Waits for the queue to drain and the video to be finalised; rethrows the thread's error.
   void join();
+  /// Frames drawn, those of a resumed run's earlier part (first_frame) included.
   int frames() const { return frames_; }
   std::string warning() const;
 

@@ -1,8 +1,12 @@
 #include "app/run/run_case.h"
 
+#include <fmt/format.h>
+
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <memory>
 
 #include "app/io/atomic_file.h"
@@ -15,6 +19,7 @@
 #include "render/colormap.h"
 #include "render/default_range.h"
 #include "solver/enum_names.h"
+#include "solver/restart_file.h"
 #include "solver/simulation.h"
 
 namespace overtop::app {
@@ -69,6 +74,16 @@ double seconds_since(Clock::time_point start) {
 }
 
 }  // namespace
+
+CaseRun::CaseRun(const Preset& preset, const fs::path& folder, std::string_view solver_state,
+                 solver::StateReader& recorder_state)
+    : preset_(preset), folder_(folder) {
+  const auto start = Clock::now();
+  sim_ = std::make_unique<solver::Simulation>(preset_.spec);
+  sim_->restore_state(solver_state);
+  recorder_ = std::make_unique<RunRecorder>(folder_, *sim_, &recorder_state);
+  busy_seconds_ += seconds_since(start);
+}
 
 CaseRun::CaseRun(const Preset& preset, const fs::path& folder) : preset_(preset), folder_(folder) {
   write_json(folder_ / "resolved.json", preset_.resolved);
@@ -147,30 +162,142 @@ void CaseRun::write_summary(int frames, double wall) const {
   write_json(folder_ / "summary.json", summary);
 }
 
+namespace {
+
+// Where a run stands between output instants, beyond what the simulation and the recorder hold:
+// the app's part of a restart file (before the recorder's).
+struct RunSchedule {
+  long next_instant = 0;          // the first output instant not yet recorded
+  double next_checkpoint = 0.0;   // s, the simulated time at or past which the next restart file is due
+  int video_part = 1;             // video.mp4 is part 1, a resumed run writes video_2.mp4, ...
+  double wall_seconds = 0.0;      // wall s of the earlier parts, for summary.json
+  std::vector<double> frame_times;                 // s, each recorded instant's (the VTK collection)
+  std::vector<render::StripSeries> chart_history;  // the video's chart strip so far
+};
+
+std::uint64_t preset_hash(const Preset& preset) { return solver::fnv1a_64(preset.resolved.dump()); }
+
+void save_schedule(solver::StateWriter& w, const RunSchedule& s) {
+  w.put_tag("RUNC");
+  w.put<std::int64_t>(s.next_instant);
+  w.put(s.next_checkpoint);
+  w.put<std::int32_t>(s.video_part);
+  w.put(s.wall_seconds);
+  w.put_vector(s.frame_times);
+  w.put<std::uint64_t>(s.chart_history.size());
+  for (const render::StripSeries& c : s.chart_history) {
+    w.put_vector(c.t);
+    w.put_vector(c.value);
+  }
+}
+
+RunSchedule restore_schedule(solver::StateReader& r, std::size_t charts) {
+  RunSchedule s;
+  r.expect_tag("RUNC", "run schedule");
+  s.next_instant = static_cast<long>(r.get<std::int64_t>());
+  r.get(s.next_checkpoint);
+  s.video_part = r.get<std::int32_t>();
+  r.get(s.wall_seconds);
+  r.get_vector(s.frame_times);
+  if (s.next_instant < 0 || s.video_part < 1 || s.video_part > 100000) r.fail("an output schedule out of range");
+  if (r.get<std::uint64_t>() != charts) r.fail("another number of video charts than the preset draws");
+  s.chart_history.resize(charts);
+  for (render::StripSeries& c : s.chart_history) {
+    r.get_vector(c.t);
+    r.get_vector(c.value);
+  }
+  return s;
+}
+
+// The restart file, written atomically (a kill mid-write leaves the previous one).
+void write_restart(const fs::path& folder, const Preset& preset, const CaseRun& run, const RunSchedule& schedule) {
+  solver::StateWriter app;
+  save_schedule(app, schedule);
+  run.save_recorder_state(app);
+  app.put_tag("END.");
+  write_file_atomically(folder / kRestartFileName,
+                        solver::encode_restart(preset_hash(preset), run.simulation().save_state(), app.bytes()));
+}
+
+// The first restart instant past t: the next multiple of `every`.
+double checkpoint_after(double t, double every) { return (std::floor(t / every + 1e-9) + 1.0) * every; }
+
+std::string read_whole_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+}  // namespace
+
 RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   const solver::CaseSpec& spec = preset.spec;
+  const OutputSpec& out = preset.output;
   RunOutcome outcome;
-  outcome.folder = prepare_run_folder(options.base, spec.name, options.out, options.overwrite);
-
+  RunSchedule schedule;
+  schedule.chart_history.resize(out.charts.size());
+  schedule.next_checkpoint = out.checkpoint_every > 0.0 ? out.checkpoint_every : 0.0;
+  std::unique_ptr<CaseRun> run_owner;
   const auto wall_start = Clock::now();
-  CaseRun run(preset, outcome.folder);
+  if (options.resume) {
+    // Resuming: the folder and its restart file must be usable, and made by this very preset.
+    outcome.folder = *options.resume;
+    const fs::path file = outcome.folder / kRestartFileName;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+      const bool completed = read_whole_file(outcome.folder / "summary.json").find("\"completed\"") != std::string::npos;
+      throw RunFolderError(file.string() + ": no restart file" +
+                           (completed ? " (the run there completed; nothing to resume)"
+                                      : " (written by output.checkpoint_every, or when a run is stopped with Ctrl-C or SIGTERM)"));
+    }
+    const std::string bytes = read_whole_file(file);
+    try {
+      const solver::RestartContents contents = solver::decode_restart(bytes, preset_hash(preset));
+      solver::StateReader app(contents.app_state);
+      schedule = restore_schedule(app, out.charts.size());
+      ++schedule.video_part;
+      run_owner = std::make_unique<CaseRun>(preset, outcome.folder, contents.solver_state, app);
+      app.expect_tag("END.", "end of run state");
+      if (!app.at_end()) app.fail("bytes after the end of the run state");
+    } catch (const solver::RestartError& e) {
+      throw RunFolderError(file.string() + ": " + e.what());
+    } catch (const std::exception& e) {  // a CSV that cannot be continued
+      throw RunFolderError(file.string() + ": cannot resume: " + e.what());
+    }
+  } else {
+    outcome.folder = prepare_run_folder(options.base, spec.name, options.out, options.overwrite);
+    run_owner = std::make_unique<CaseRun>(preset, outcome.folder);
+  }
+  CaseRun& run = *run_owner;
   const solver::Simulation& sim = run.simulation();
 
   // Three buffers: one being filled, one being drawn, one waiting — enough to overlap the two
   // threads without holding many particle sets in memory.
   SnapshotQueue queue(3);
   std::unique_ptr<RenderThread> renderer;
-  const OutputSpec& out = preset.output;
-  if (out.video || out.png || out.vtk)
-    renderer = std::make_unique<RenderThread>(
-        FrameJob{outcome.folder, out, resolve_render_spec(preset), {overlay_info(preset, options.label)}, "video.mp4",
-                 spec.duration},
-        queue);
+  if (out.video || out.png || out.vtk) {
+    FrameJob job{outcome.folder, out, resolve_render_spec(preset), {overlay_info(preset, options.label)},
+                 schedule.video_part == 1 ? std::string("video.mp4") : fmt::format("video_{}.mp4", schedule.video_part),
+                 spec.duration};
+    job.first_frame = static_cast<int>(schedule.next_instant);
+    job.earlier_times = schedule.frame_times;
+    job.earlier_charts = schedule.chart_history;
+    renderer = std::make_unique<RenderThread>(std::move(job), queue);
+  }
 
   Progress progress(spec.duration, !options.quiet);
   const double interval = out.interval();
   const long instants = output_instant_count(interval, spec.duration);
-  for (long k = 0; k < instants; ++k) {
+  const auto checkpoint = [&] {
+    schedule.wall_seconds += seconds_since(wall_start);
+    try {
+      write_restart(outcome.folder, preset, run, schedule);
+    } catch (const std::exception& e) {
+      run.stop(RunStatus::Failed, e.what());
+    }
+    schedule.wall_seconds -= seconds_since(wall_start);
+  };
+  for (long k = schedule.next_instant; k < instants; ++k) {
     const double instant = output_instant(k, interval, spec.duration);
     if (!run.advance_to(instant, &interrupt_flag())) break;
     std::vector<solver::ProbeReading> readings;
@@ -180,6 +307,9 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
       run.stop(RunStatus::Failed, e.what());
       break;
     }
+    schedule.next_instant = k + 1;
+    schedule.frame_times.push_back(sim.state().time);
+    append_chart_samples(out, sim.state().time, readings, schedule.chart_history);
     if (renderer) {
       std::unique_ptr<solver::Snapshot> snapshot = queue.acquire();
       if (!snapshot) break;  // the render thread failed: join() below says why
@@ -188,8 +318,18 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
       queue.push(std::move(snapshot));
     }
     progress.update(sim.state().time, sim.state().particles.size(), sim.state().last_dt);
+    if (out.checkpoint_every > 0.0 && sim.state().time >= schedule.next_checkpoint && k + 1 < instants) {
+      // The frames pushed so far are drawn first, so that a run killed after this file keeps
+      // every frame it lists.
+      if (renderer && !queue.wait_until_consumed()) break;
+      schedule.next_checkpoint = checkpoint_after(sim.state().time, out.checkpoint_every);
+      checkpoint();
+      if (run.status() == RunStatus::Failed) break;
+    }
   }
   progress.done();
+  // Stopped by Ctrl-C or SIGTERM: the state where it stopped, so that --resume goes on from there.
+  if (run.status() == RunStatus::Interrupted) checkpoint();
 
   queue.close();
   if (renderer) {
@@ -202,8 +342,15 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   }
   outcome.status = run.status();
   outcome.message = run.message();
+  if (outcome.status == RunStatus::Interrupted)
+    outcome.message += "; continue with overtop run --resume " + outcome.folder.string();
   outcome.profile = sim.profile();
-  run.write_summary(outcome.frames, seconds_since(wall_start));
+  run.write_summary(outcome.frames, schedule.wall_seconds + seconds_since(wall_start));
+  // A completed run needs no restart file (and a resume of it would repeat its end).
+  if (outcome.status == RunStatus::Completed) {
+    std::error_code ec;
+    fs::remove(outcome.folder / kRestartFileName, ec);
+  }
   return outcome;
 }
 

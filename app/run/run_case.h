@@ -24,7 +24,11 @@ struct RunOptions {
   bool quiet = false;
   bool profile = false;                         // --profile: print the stage table at the end
   std::string label;                            // overlay label (compare members)
+  std::optional<std::filesystem::path> resume;  // --resume: continue the run in this folder
 };
+
+/// The restart file in a run folder (output.checkpoint_every, and at Ctrl-C or SIGTERM).
+inline constexpr const char* kRestartFileName = "restart.bin";
 
 enum class RunStatus { Completed, Interrupted, Failed };
 
@@ -49,6 +53,13 @@ class CaseRun {
  public:
   /// Writes `folder`/resolved.json and sets up the simulation and the CSVs in `folder`.
   CaseRun(const Preset& preset, const std::filesystem::path& folder);
+  /// Continues a run in `folder` from a restart file: the simulation from `solver_state`, the
+  /// CSVs and averages from `recorder_state` (RunRecorder's part of the file). resolved.json is
+  /// left as it is. Throws solver::RestartError when the states do not fit the preset.
+  CaseRun(const Preset& preset, const std::filesystem::path& folder, std::string_view solver_state,
+          solver::StateReader& recorder_state);
+  /// The recorder's part of a restart file (its CSVs' lengths and accumulators).
+  void save_recorder_state(solver::StateWriter& w) const { recorder_->save_state(w); }
 
   /// Steps to the first step at or past `instant` (or until `stop`). False when the run stopped
   /// or failed there; status() and message() say which. Adds the time taken to busy_seconds().
@@ -80,8 +91,9 @@ class CaseRun {
   double busy_seconds_ = 0.0;
 };
 
-// Throws RunFolderError for an unusable folder (bad input); failures after the folder exists
-// are reported in the outcome and in summary.json, with everything written so far kept.
+// Throws RunFolderError for an unusable folder or, with options.resume, an unusable restart
+// file (bad input); failures after the folder exists are reported in the outcome and in
+// summary.json, with everything written so far kept.
 RunOutcome run_case(const Preset& preset, const RunOptions& options);
 
 }  // namespace overtop::app

@@ -10,16 +10,30 @@ namespace overtop::app {
 
 namespace fs = std::filesystem;
 
-RunRecorder::RunRecorder(const fs::path& run_dir, const solver::Simulation& sim)
+RunRecorder::RunRecorder(const fs::path& run_dir, const solver::Simulation& sim, solver::StateReader* resume)
     : window_start_(sim.spec().noise_window_start) {
   const solver::CaseSpec& spec = sim.spec();
+  // Resuming: the CSVs' lengths come first in the recorder's state, then each file is continued
+  // from its length, in the order save_state wrote them.
+  std::vector<std::int64_t> lengths;
+  std::size_t next_length = 0;
+  if (resume) {
+    resume->expect_tag("RECD", "run recorder");
+    resume->get_vector(lengths);
+    const std::size_t expected = sim.probes().size() + 1 + (sim.paddle() ? 1 : 0);
+    if (lengths.size() != expected) resume->fail("another number of CSV files than the case writes");
+  }
+  auto open_csv = [&](const fs::path& path, const std::vector<std::string>& header) {
+    if (resume) return std::make_unique<CsvWriter>(path, lengths[next_length++]);
+    return std::make_unique<CsvWriter>(path, header);
+  };
   if (!sim.probes().empty()) fs::create_directories(run_dir / "probes");
   for (const auto& probe : sim.probes()) {
     std::vector<std::string> header{"t [s]"};
     for (const auto& c : probe->columns()) header.push_back(c.name + " [" + c.unit + "]");
-    probe_csvs_.push_back(std::make_unique<CsvWriter>(run_dir / "probes" / (probe->name() + ".csv"), header));
+    probe_csvs_.push_back(open_csv(run_dir / "probes" / (probe->name() + ".csv"), header));
   }
-  diagnostics_csv_ = std::make_unique<CsvWriter>(
+  diagnostics_csv_ = open_csv(
       run_dir / "diagnostics.csv",
       std::vector<std::string>{"t [s]", "dt [s]", "kinetic_energy [J/m]", "fluid_volume [m^2]",
                                "max_speed [m/s]", "particles [-]", "removed [-]",
@@ -33,7 +47,7 @@ RunRecorder::RunRecorder(const fs::path& run_dir, const solver::Simulation& sim)
   noise_settings_.pressure_on_first_interior_layer = spec.solver.scheme == solver::SchemeKind::Isph;
 
   if (sim.paddle())
-    paddle_csv_ = std::make_unique<CsvWriter>(
+    paddle_csv_ = open_csv(
         run_dir / "paddle.csv", std::vector<std::string>{"t [s]", "displacement [m]", "eta_at_paddle [m]"});
   if (sim.paddle()) breaking_ = std::make_unique<solver::BreakingDetector>(solver::still_water_level(spec));
   for (std::size_t k = 0; k < sim.probes().size(); ++k) {
@@ -63,6 +77,59 @@ RunRecorder::RunRecorder(const fs::path& run_dir, const solver::Simulation& sim)
             r.x = ps.x;
             reflection_records_.push_back(r);
           }
+  if (resume) restore_accumulators(*resume);
+}
+
+void RunRecorder::save_state(solver::StateWriter& w) const {
+  w.put_tag("RECD");
+  std::vector<std::int64_t> lengths;
+  for (const auto& csv : probe_csvs_) lengths.push_back(csv->bytes());
+  lengths.push_back(diagnostics_csv_->bytes());
+  if (paddle_csv_) lengths.push_back(paddle_csv_->bytes());
+  w.put_vector(lengths);
+  for (const Average* a : {&velocity_noise_, &pressure_noise_, &detached_, &level_rms_, &kinetic_energy_}) w.put(*a);
+  w.put(window_end_);
+  w.put(initial_volume_);
+  w.put(last_volume_);
+  w.put(initial_particles_);
+  w.put(last_particles_);
+  w.put(max_speed_in_window_);
+  w.put(end_time_);
+  w.put<std::uint64_t>(reflection_records_.size());
+  for (const coastal::GaugeRecord& r : reflection_records_) {
+    w.put_vector(r.t);
+    w.put_vector(r.eta);
+  }
+  w.put<std::uint64_t>(gate_records_.size());
+  for (const GateRecord& g : gate_records_) {
+    w.put_vector(g.t);
+    w.put_vector(g.volume);
+  }
+  w.put(breaking_ != nullptr);
+  if (breaking_) breaking_->save_state(w);
+}
+
+void RunRecorder::restore_accumulators(solver::StateReader& r) {
+  for (Average* a : {&velocity_noise_, &pressure_noise_, &detached_, &level_rms_, &kinetic_energy_}) r.get(*a);
+  r.get(window_end_);
+  r.get(initial_volume_);
+  r.get(last_volume_);
+  r.get(initial_particles_);
+  r.get(last_particles_);
+  r.get(max_speed_in_window_);
+  r.get(end_time_);
+  if (r.get<std::uint64_t>() != reflection_records_.size()) r.fail("another number of reflection gauges");
+  for (coastal::GaugeRecord& g : reflection_records_) {
+    r.get_vector(g.t);
+    r.get_vector(g.eta);
+  }
+  if (r.get<std::uint64_t>() != gate_records_.size()) r.fail("another number of overtopping gates");
+  for (GateRecord& g : gate_records_) {
+    r.get_vector(g.t);
+    r.get_vector(g.volume);
+  }
+  if (r.get<bool>() != (breaking_ != nullptr)) r.fail("a breaking detector where the case has none");
+  if (breaking_) breaking_->restore_state(r);
 }
 
 std::vector<solver::ProbeReading> RunRecorder::record(solver::Simulation& sim, const solver::StepReport& last) {

@@ -10,6 +10,7 @@
 
 #include "app/io/csv_writer.h"
 #include "app/report/overtopping_report.h"
+#include "solver/state_archive.h"
 #include "solver/probes/noise_diagnostics.h"
 #include "coastal/reflection_analysis.h"
 #include "solver/probes/wave_breaking.h"
@@ -19,7 +20,12 @@ namespace overtop::app {
 
 class RunRecorder {
  public:
-  RunRecorder(const std::filesystem::path& run_dir, const solver::Simulation& sim);
+  /// With `resume`, continues the CSVs and averages that save_state wrote into it (a resumed
+  /// run) instead of starting them; throws RestartError or the CSV's error when they do not fit.
+  RunRecorder(const std::filesystem::path& run_dir, const solver::Simulation& sim,
+              solver::StateReader* resume = nullptr);
+  /// The CSVs' lengths and everything record() has accumulated, for a restart file.
+  void save_state(solver::StateWriter& w) const;
   // One row in every CSV, stamped with the simulation's own time. Also returns the probe
   // read-outs for the overlay.
   std::vector<solver::ProbeReading> record(solver::Simulation& sim, const solver::StepReport& last);
@@ -36,6 +42,7 @@ class RunRecorder {
     void add(double v) { sum += v; ++count; }
     double mean() const { return count ? sum / count : 0.0; }
   };
+  void restore_accumulators(solver::StateReader& r);
   std::vector<std::unique_ptr<CsvWriter>> probe_csvs_;
   std::unique_ptr<CsvWriter> diagnostics_csv_;
   solver::NoiseSettings noise_settings_;

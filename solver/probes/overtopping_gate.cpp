@@ -49,4 +49,23 @@ std::vector<Real> OvertoppingGate::sample(const State& state, const SphContext& 
   return {v, q};
 }
 
+void OvertoppingGate::save_state(StateWriter& w) const {
+  w.put_tag("GATE");
+  w.put_vector(side_);
+  w.put_vector(start_side_);
+  w.put_vector(credited_);
+  w.put(last_time_);
+  w.put(last_volume_);
+}
+
+void OvertoppingGate::restore_state(StateReader& r) {
+  r.expect_tag("GATE", "overtopping gate " + name());
+  r.get_vector(side_);
+  r.get_vector(start_side_);
+  r.get_vector(credited_);
+  r.get(last_time_);
+  r.get(last_volume_);
+  if (start_side_.size() != side_.size() || credited_.size() != side_.size()) r.fail("gate arrays of different lengths");
+}
+
 }  // namespace overtop::solver

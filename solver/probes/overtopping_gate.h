@@ -23,6 +23,9 @@ class OvertoppingGate final : public Probe {
   Real volume() const;
   Real x() const { return x_; }
 
+  void save_state(StateWriter& w) const override;
+  void restore_state(StateReader& r) override;
+
  private:
   Real x_;
   // By particle id. side_: -1 not seen yet (walls, or before the first observe), 0 seaward,

@@ -7,6 +7,7 @@
 #include "solver/sph_context.h"
 #include "solver/spec.h"
 #include "solver/state.h"
+#include "solver/state_archive.h"
 
 namespace overtop::solver {
 
@@ -25,6 +26,9 @@ class Probe {
   /// Called with the initial state and after every step, for probes that must see every step
   /// (the overtopping gate follows each particle across its line); most probes ignore it.
   virtual void observe(const State& /*state*/) {}
+  /// What the probe carries from one sample to the next (a restart restores it); most carry nothing.
+  virtual void save_state(StateWriter& /*w*/) const {}
+  virtual void restore_state(StateReader& /*r*/) {}
 
  private:
   std::string name_;

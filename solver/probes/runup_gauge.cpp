@@ -39,4 +39,18 @@ std::vector<Real> RunupGauge::sample(const State& state, const SphContext& /*ctx
   return {now_, max_};
 }
 
+void RunupGauge::save_state(StateWriter& w) const {
+  w.put_tag("RUNU");
+  w.put(max_);
+  w.put(now_);
+  w.put(seen_);
+}
+
+void RunupGauge::restore_state(StateReader& r) {
+  r.expect_tag("RUNU", "run-up gauge " + name());
+  r.get(max_);
+  r.get(now_);
+  r.get(seen_);
+}
+
 }  // namespace overtop::solver

@@ -16,6 +16,9 @@ class RunupGauge final : public Probe {
   void observe(const State& state) override;
   std::vector<Real> sample(const State& state, const SphContext& ctx) override;
 
+  void save_state(StateWriter& w) const override;
+  void restore_state(StateReader& r) override;
+
  private:
   Vec2 toe_, top_;
   Real still_level_;

@@ -6,6 +6,7 @@
 // output instants; the first instant that meets it is the breaking point the run reports.
 #include "solver/sph_context.h"
 #include "solver/state.h"
+#include "solver/state_archive.h"
 
 namespace overtop::solver {
 
@@ -24,6 +25,8 @@ class BreakingDetector {
   /// Checks the state once; keeps the first detection.
   void observe(const State& state, const SphContext& ctx);
   const BreakingRecord& record() const { return record_; }
+  void save_state(StateWriter& w) const { w.put(record_); }
+  void restore_state(StateReader& r) { r.get(record_); }
 
  private:
   Real still_level_;

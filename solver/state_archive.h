@@ -1,0 +1,114 @@
+#pragma once
+// The binary form of a run's evolving state, for restart files: each class that holds state a
+// later step reads writes it to a StateWriter and reads it back from a StateReader in the same
+// order. Values are stored as their bytes (this machine's byte order; restart_file.h's header
+// records it), vectors with their count first, sections with a four-letter tag, so that a file
+// from another layout or a truncated one is refused with the section it failed in instead of
+// read as numbers.
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "types.h"
+
+namespace overtop::solver {
+
+/// A restart file that cannot be used: truncated, corrupt, another format or another case.
+class RestartError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <class T>
+inline constexpr bool kStoredAsBytes =
+    std::is_trivially_copyable_v<T> || std::is_same_v<T, Vec2>;  // Vec2: two packed doubles
+static_assert(sizeof(Vec2) == 2 * sizeof(Real));
+
+class StateWriter {
+ public:
+  template <class T>
+  void put(const T& value) {
+    static_assert(kStoredAsBytes<T>);
+    append(&value, sizeof(T));
+  }
+  template <class T>
+  void put_vector(const std::vector<T>& values) {
+    static_assert(kStoredAsBytes<T> && !std::is_same_v<T, bool>);
+    put<std::uint64_t>(values.size());
+    if (!values.empty()) append(values.data(), values.size() * sizeof(T));
+  }
+  void put_string(std::string_view s) {
+    put<std::uint64_t>(s.size());
+    append(s.data(), s.size());
+  }
+  /// Opens a section: `tag` is four characters naming what follows.
+  void put_tag(const char (&tag)[5]) { append(tag, 4); }
+  const std::string& bytes() const { return bytes_; }
+
+ private:
+  void append(const void* p, std::size_t n) { bytes_.append(static_cast<const char*>(p), n); }
+  std::string bytes_;
+};
+
+class StateReader {
+ public:
+  explicit StateReader(std::string_view bytes) : bytes_(bytes) {}
+  template <class T>
+  void get(T& value) {
+    static_assert(kStoredAsBytes<T>);
+    std::memcpy(static_cast<void*>(&value), take(sizeof(T)), sizeof(T));
+  }
+  template <class T>
+  T get() {
+    T value{};
+    get(value);
+    return value;
+  }
+  /// Reads a vector written by put_vector; refuses a count the remaining bytes cannot hold, so
+  /// a corrupt count never allocates.
+  template <class T>
+  void get_vector(std::vector<T>& values) {
+    static_assert(kStoredAsBytes<T> && !std::is_same_v<T, bool>);
+    const auto n = get<std::uint64_t>();
+    if (n > (bytes_.size() - pos_) / sizeof(T)) fail("a vector longer than the file");
+    values.resize(static_cast<std::size_t>(n));
+    if (n > 0) std::memcpy(static_cast<void*>(values.data()), take(values.size() * sizeof(T)), values.size() * sizeof(T));
+  }
+  std::string get_string() {
+    const auto n = get<std::uint64_t>();
+    if (n > bytes_.size() - pos_) fail("a string longer than the file");
+    const char* p = take(static_cast<std::size_t>(n));
+    return std::string(p, static_cast<std::size_t>(n));
+  }
+  /// Reads a section tag; refuses the file when it is not `tag` (`what` names the section).
+  void expect_tag(const char (&tag)[5], std::string_view what) {
+    section_ = what;
+    if (bytes_.size() - pos_ < 4 || std::memcmp(bytes_.data() + pos_, tag, 4) != 0)
+      fail("the section was not found where expected");
+    pos_ += 4;
+  }
+  bool at_end() const { return pos_ == bytes_.size(); }
+  std::size_t position() const { return pos_; }
+
+  [[noreturn]] void fail(std::string_view why) const {
+    throw RestartError("restart state, section " + std::string(section_.empty() ? "header" : section_) +
+                       ", byte " + std::to_string(pos_) + ": " + std::string(why));
+  }
+
+ private:
+  const char* take(std::size_t n) {
+    if (n > bytes_.size() - pos_) fail("truncated (the file ends inside it)");
+    const char* p = bytes_.data() + pos_;
+    pos_ += n;
+    return p;
+  }
+  std::string_view bytes_;
+  std::size_t pos_ = 0;
+  std::string section_;
+};
+
+}  // namespace overtop::solver
