@@ -5,6 +5,7 @@
 #include "case_builder.h"
 #include "damping_zone.h"
 #include "probes/wave_gauge.h"
+#include "restart_file.h"
 #include "sps_turbulence.h"
 #include "structure.h"
 
@@ -185,6 +186,16 @@ std::string Simulation::save_state() const {
   w.put(profile_);
   w.put_tag("END.");
   return w.bytes();
+}
+
+std::uint64_t Simulation::state_digest() const {
+  StateWriter w;
+  w.put(state_.time);
+  w.put(state_.step);
+  w.put(state_.last_dt);
+  w.put(state_.removed);
+  state_.particles.save_state(w);
+  return fnv1a_64(w.bytes());
 }
 
 void Simulation::restore_state(std::string_view bytes) {

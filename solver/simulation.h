@@ -69,6 +69,9 @@ class Simulation {
   /// spec (the restart file's case hash says so). Throws RestartError on bytes that do not fit.
   /// The steps that follow are the same, bit for bit, as those after save_state.
   void restore_state(std::string_view bytes);
+  /// FNV-1a of the clock, counters and every particle array: equal digests, equal states bit
+  /// for bit (summary.json's state_fnv1a64, what a resumed run is checked against).
+  std::uint64_t state_digest() const;
 
  private:
   CaseSpec spec_;

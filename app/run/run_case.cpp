@@ -132,6 +132,7 @@ void CaseRun::write_summary(int frames, double wall) const {
   summary["particles"] = {{"fluid", fluid}, {"wall", state.particles.size() - fluid}};
   summary["steps"] = state.step;
   summary["sim_time_s"] = state.time;
+  summary["state_fnv1a64"] = fmt::format("{:016x}", sim_->state_digest());
   summary["wall_time_s"] = wall;
   summary["particle_steps_per_s"] =
       wall > 0.0 ? static_cast<double>(state.particles.size()) * static_cast<double>(state.step) / wall : 0.0;
