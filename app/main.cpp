@@ -64,6 +64,7 @@ int exit_code(RunStatus status) {
 }
 
 int check_presets(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+  const ImmediateInterrupts immediate;  // check writes nothing: Ctrl-C ends it where it is
   int bad = 0;
   for (const std::string& f : files) {
     LoadResult r = load_preset(f, sets);
@@ -79,7 +80,10 @@ int check_presets(const std::vector<std::string>& files, const std::vector<std::
 }
 
 int run_preset(const std::string& file, const std::vector<std::string>& sets, const RunOptions& options) {
-  LoadResult r = load_preset(file, sets);
+  LoadResult r = [&] {
+    const ImmediateInterrupts immediate;  // nothing written yet; its data files may be large
+    return load_preset(file, sets);
+  }();
   if (!r.ok()) {
     std::cerr << format_problems(r.problems);
     return kExitBadInput;
@@ -105,7 +109,10 @@ int run_preset(const std::string& file, const std::vector<std::string>& sets, co
 // Under mpirun every rank plans the same compare; rank 0 alone speaks (`speaks`).
 int compare_preset(const CompareRequest& request, const CompareOptions& options, const Spread& spread) {
   const bool speaks = spread.rank == 0;
-  ComparePlanResult planned = plan_compare(request);
+  ComparePlanResult planned = [&] {
+    const ImmediateInterrupts immediate;  // nothing written yet
+    return plan_compare(request);
+  }();
   if (!planned.ok()) {
     if (speaks) std::cerr << format_problems(planned.problems);
     return kExitBadInput;

@@ -84,6 +84,12 @@ StepReport IsphScheme::step(State& state, StepProfile& profile) {
   report.iterations = solve.iterations;
   report.residual = solve.residual;
   report.solve_seconds = solve.seconds;
+  if (!solve.converged && poisson_solver_.cancelled()) {  // Ctrl-C inside the solve
+    restore_start_of_step(p);
+    report.status = StepStatus::Stopped;
+    report.message = "stopped during the pressure Poisson solve";
+    return report;
+  }
   if (!solve.converged) {
     restore_start_of_step(p);
     std::ostringstream o;

@@ -22,6 +22,7 @@ class IsphScheme final : public Scheme {
   // correction, move, shifting.
   StepReport step(State& state, StepProfile& profile) override;
   void update_output_fields(State& state) override;
+  void set_cancel(const std::atomic<bool>* cancel) override { poisson_solver_.set_cancel(cancel); }
   void save_state(StateWriter& w) const override;
   void restore_state(StateReader& r) override;
 

@@ -1,5 +1,7 @@
 #include "pressure_poisson.h"
 
+#include <limits>
+
 #include <Eigen/Dense>
 #include <Eigen/IterativeLinearSolvers>
 #include <algorithm>
@@ -250,10 +252,55 @@ void assemble_pressure_poisson(const Particles& p, const NeighborGrid& grid, con
   }
 }
 
+namespace {
+
+// Eigen's BiCGSTAB has no hook between iterations, but it calls the preconditioner twice in
+// each: this one passes through to `Inner` (so the iterates are bit for bit Eigen's own) until
+// the cancel flag is up, then returns NaN, which ends Eigen's loop at its next residual test
+// (NaN > tolerance is false) with info() = NoConvergence.
+template <class Inner>
+class CancellablePreconditioner {
+ public:
+  using StorageIndex = typename Inner::StorageIndex;
+  enum { ColsAtCompileTime = Eigen::Dynamic, MaxColsAtCompileTime = Eigen::Dynamic };
+  CancellablePreconditioner() = default;
+  template <class Matrix>
+  CancellablePreconditioner& analyzePattern(const Matrix& a) {
+    inner_.analyzePattern(a);
+    return *this;
+  }
+  template <class Matrix>
+  CancellablePreconditioner& factorize(const Matrix& a) {
+    inner_.factorize(a);
+    return *this;
+  }
+  template <class Matrix>
+  CancellablePreconditioner& compute(const Matrix& a) {
+    inner_.compute(a);
+    return *this;
+  }
+  template <class Rhs>
+  Eigen::VectorXd solve(const Rhs& b) const {
+    if (cancel_ && cancel_->load(std::memory_order_relaxed))
+      return Eigen::VectorXd::Constant(b.rows(), std::numeric_limits<double>::quiet_NaN());
+    return inner_.solve(b);
+  }
+  Eigen::ComputationInfo info() { return inner_.info(); }  // non-const, as Eigen's DiagonalPreconditioner's
+  Inner& inner() { return inner_; }
+  void set_cancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+
+ private:
+  Inner inner_;
+  const std::atomic<bool>* cancel_ = nullptr;
+};
+
+}  // namespace
+
 PoissonSolveReport PressurePoissonSolver::solve(const PoissonSystem& system, Eigen::VectorXd& pressure) const {
   const auto start = std::chrono::steady_clock::now();
   PoissonSolveReport report;
   auto run = [&](auto& solver) {
+    solver.preconditioner().set_cancel(cancel_);
     solver.setTolerance(spec_.tolerance);
     solver.setMaxIterations(spec_.max_iterations);
     solver.compute(system.matrix);
@@ -264,14 +311,14 @@ PoissonSolveReport PressurePoissonSolver::solve(const PoissonSystem& system, Eig
     report.residual = solver.error();
   };
   if (spec_.preconditioner == PpePreconditioner::IncompleteLut) {
-    Eigen::BiCGSTAB<PoissonMatrix, Eigen::IncompleteLUT<double, int>> solver;
+    Eigen::BiCGSTAB<PoissonMatrix, CancellablePreconditioner<Eigen::IncompleteLUT<double, int>>> solver;
     // Eigen's defaults (fill factor 10, drop tolerance ~1e-16) make a near-complete LU whose
     // set-up costs far more than the iterations it saves.
-    solver.preconditioner().setDroptol(kIlutDropTolerance);
-    solver.preconditioner().setFillfactor(kIlutFillFactor);
+    solver.preconditioner().inner().setDroptol(kIlutDropTolerance);
+    solver.preconditioner().inner().setFillfactor(kIlutFillFactor);
     run(solver);
   } else {
-    Eigen::BiCGSTAB<PoissonMatrix, Eigen::DiagonalPreconditioner<double>> solver;
+    Eigen::BiCGSTAB<PoissonMatrix, CancellablePreconditioner<Eigen::DiagonalPreconditioner<double>>> solver;
     run(solver);
   }
   if (!pressure.allFinite()) report.converged = false;

@@ -4,6 +4,7 @@
 // rows p = 0, wall rows the Adami extrapolation. The step assembles it after the predictor has
 // moved the particles to r*, then solves it with BiCGSTAB.
 #include <Eigen/Sparse>
+#include <atomic>
 #include <vector>
 
 #include "sph_context.h"
@@ -97,9 +98,15 @@ class PressurePoissonSolver {
   explicit PressurePoissonSolver(const PpeSpec& spec) : spec_(spec) {}
   // `pressure` holds the warm start on entry and the solution on return.
   PoissonSolveReport solve(const PoissonSystem& system, Eigen::VectorXd& pressure) const;
+  /// A flag (Ctrl-C, owned by the caller) that ends a solve within one iteration: a huge
+  /// max_iterations with an unreachable tolerance must not make a step that no signal stops.
+  /// The solve then reports not converged, and cancelled() says why.
+  void set_cancel(const std::atomic<bool>* cancel) { cancel_ = cancel; }
+  bool cancelled() const { return cancel_ && cancel_->load(std::memory_order_relaxed); }
 
  private:
   PpeSpec spec_;
+  const std::atomic<bool>* cancel_ = nullptr;
 };
 
 // Kernel sum of a particle inside an infinite dr0 lattice: what λ reads where the fluid is at rest.

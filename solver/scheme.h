@@ -1,5 +1,6 @@
 #pragma once
 // A time-integration scheme advances the State by one step. WCSPH and ISPH implement it.
+#include <atomic>
 #include <memory>
 
 #include "spec.h"
@@ -20,6 +21,9 @@ class Scheme {
   virtual void update_output_fields(State& state) = 0;
   /// What the scheme carries from one step to the next beyond the State (kept neighbour lists,
   /// a once-only conversion done or not), for restart files.
+  /// A flag that ends a long stage within it (ISPH's Poisson solve): the step then returns
+  /// StepStatus::Stopped with the state as at its start. Null: none.
+  virtual void set_cancel(const std::atomic<bool>* /*cancel*/) {}
   virtual void save_state(StateWriter& w) const = 0;
   virtual void restore_state(StateReader& r) = 0;
 };

@@ -66,7 +66,7 @@ StepReport Simulation::step_stages() {
   if (report.ok() && spec_.damping_zone.enabled)
     profile_.time(Stage::DampingZone,
                   [&] { apply_damping_zone(state_.particles, spec_.damping_zone, state_.last_dt); });
-  if (!integrity_) {
+  if (!integrity_ && report.ok()) {
     first_dt_ = state_.last_dt;
     integrity_ = std::make_unique<IntegrityCheck>(spec_, first_dt_);
   }
@@ -82,14 +82,19 @@ StepReport Simulation::step_stages() {
 StepReport Simulation::advance_to(Real t, const std::atomic<bool>* stop) {
   StepReport report;
   report.dt = state_.last_dt;
+  scheme_->set_cancel(stop);
   while (state_.time < t) {
     if (stop && stop->load(std::memory_order_relaxed)) {
       report.status = StepStatus::Stopped;
       break;
     }
     report = step();
-    if (!report.ok()) return report;
+    if (!report.ok()) {
+      scheme_->set_cancel(nullptr);
+      return report;
+    }
   }
+  scheme_->set_cancel(nullptr);
   // Outputs are read where advance_to stops; a failed state may hold NaN, so it is left as it is.
   profile_.time(Stage::OutputFields, [&] { scheme_->update_output_fields(state_); });
   return report;

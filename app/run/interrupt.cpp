@@ -23,6 +23,17 @@ void install_interrupt_handler() {
 
 std::atomic<bool>& interrupt_flag() { return g_interrupted; }
 
+ImmediateInterrupts::ImmediateInterrupts() {
+  struct sigaction sa {};
+  sa.sa_handler = SIG_DFL;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  if (const int s = g_signal.load()) raise(s);
+}
+
+ImmediateInterrupts::~ImmediateInterrupts() { install_interrupt_handler(); }
+
 int interrupt_signal() { return g_signal.load(); }
 
 }  // namespace overtop::app

@@ -13,4 +13,16 @@ std::atomic<bool>& interrupt_flag();
 /// interrupted run is 128 + it, as a shell reports a process that signal killed (130, 143).
 int interrupt_signal();
 
+/// While alive, SIGINT and SIGTERM end the process at once (their default action, which the
+/// shell reports as 130 / 143): for work that writes nothing and has no step to stop at —
+/// loading and checking presets, reading their data files, a `check` of many presets. The
+/// flag's handler is back when it ends. A signal that came before it is acted on at once.
+class ImmediateInterrupts {
+ public:
+  ImmediateInterrupts();
+  ~ImmediateInterrupts();
+  ImmediateInterrupts(const ImmediateInterrupts&) = delete;
+  ImmediateInterrupts& operator=(const ImmediateInterrupts&) = delete;
+};
+
 }  // namespace overtop::app

@@ -99,7 +99,8 @@ bool CaseRun::advance_to(double instant, const std::atomic<bool>* stop) {
   busy_seconds_ += seconds_since(start);
   if (report_.status == solver::StepStatus::Stopped) {
     status_ = RunStatus::Interrupted;
-    message_ = "interrupted at t = " + std::to_string(sim_->state().time) + " s";
+    message_ = fmt::format("interrupted at t = {:.6g} s, step {}", sim_->state().time, sim_->state().step);
+    if (!report_.message.empty()) message_ += " (" + report_.message + ")";
     return false;
   }
   if (!report_.ok()) {
