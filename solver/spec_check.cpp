@@ -38,12 +38,39 @@ std::string index_path(const std::string& parent, std::size_t i) {
   return parent + "/" + std::to_string(i);
 }
 
-Real cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-Real polygon_area(const std::vector<Vec2>& poly) {
-  Real twice = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) twice += cross(poly[i], poly[(i + 1) % poly.size()]);
-  return 0.5 * std::abs(twice);
+// Area the lattice fill of a polygon covers (the even-odd rule of inside_polygon), by scanlines:
+// each row's crossings, sorted, pair into inside intervals. A self-intersecting outline's signed
+// area cancels (a bow tie reads 0) while the fill takes both lobes, so the particle estimate must
+// not use it. Rows are the fill's own (y = lo + (j + ½) dr0), at most kRows of them evenly
+// spaced beyond: a few per mille off for a huge block, exact in the rows it samples.
+Real filled_polygon_area(const std::vector<Vec2>& poly, Real dr0) {
+  constexpr long long kRows = 4096;
+  if (poly.size() < 3 || !(dr0 > 0.0)) return 0.0;
+  Real lo = poly.front().y(), hi = lo;
+  for (const Vec2& p : poly) {
+    lo = std::min(lo, p.y());
+    hi = std::max(hi, p.y());
+  }
+  const double height = hi - lo;
+  if (!(height > 0.0) || !std::isfinite(height)) return 0.0;
+  const double lattice_rows = std::floor(height / dr0);
+  const long long rows = static_cast<long long>(std::clamp(lattice_rows, 1.0, static_cast<double>(kRows)));
+  const double row_height = lattice_rows <= kRows ? dr0 : height / static_cast<double>(rows);
+  std::vector<Real> xs;
+  double area = 0.0;
+  for (long long j = 0; j < rows; ++j) {
+    const Real y = lo + (static_cast<Real>(j) + 0.5) * row_height;
+    xs.clear();
+    for (std::size_t i = 0, k = poly.size() - 1; i < poly.size(); k = i++) {
+      const Vec2& a = poly[i];
+      const Vec2& b = poly[k];
+      if ((a.y() > y) != (b.y() > y)) xs.push_back((b.x() - a.x()) * (y - a.y()) / (b.y() - a.y()) + a.x());
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t i = 0; i + 1 < xs.size(); i += 2) area += (xs[i + 1] - xs[i]) * row_height;
+  }
+  return area;
 }
 
 Real polyline_length(const std::vector<Vec2>& points) {
@@ -67,7 +94,8 @@ struct Block {
 bool valid_block(const FluidSpec& f) {
   if (f.box.has_value() == !f.polygon.empty()) return false;  // exactly one of the two
   if (f.box) return (f.box->min.array() < f.box->max.array()).all();
-  return f.polygon.size() >= 3 && polygon_area(f.polygon) > 0.0;
+  // The filled area, not the signed one, which a bow tie's two lobes cancel.
+  return f.polygon.size() >= 3 && filled_polygon_area(f.polygon, std::numeric_limits<Real>::min()) > 0.0;
 }
 
 Block to_block(const FluidSpec& f, const std::string& path) {
@@ -236,12 +264,54 @@ class Checker {
     need(s.ppe.tolerance > 0.0 && s.ppe.tolerance < 1.0, "/solver/ppe/tolerance", "a number in (0, 1)",
          s.ppe.tolerance);
     need(s.ppe.max_iterations >= 1, "/solver/ppe/max_iterations", "an integer >= 1", s.ppe.max_iterations);
+    if (s.ppe.max_iterations > kMaxPoissonIterations) {
+      const double particles = estimated_particle_count(spec_);
+      add("/solver/ppe/max_iterations",
+          fmt::format("an integer in [1, {:g}] (BiCGSTAB iterations per step; converged solves take tens to hundreds)",
+                      static_cast<double>(kMaxPoissonIterations)),
+          fmt::format("{} (a step that does not converge would take about {:.3g} s at {:.3g} particles)",
+                      s.ppe.max_iterations,
+                      s.ppe.max_iterations * particles * kPoissonSecondsPerParticleIteration, particles));
+    }
+    check_step_count();
     need(s.ppe.dirichlet_threshold > 0.0 && s.ppe.dirichlet_threshold <= 1.1,
          "/solver/ppe/dirichlet_threshold", "a kernel sum in (0, 1.1]", s.ppe.dirichlet_threshold);
     need(s.ppe.mix >= 0.0 && s.ppe.mix <= 1.0, "/solver/ppe/mix", "a number in [0, 1]", s.ppe.mix);
     need(s.shifting.coefficient >= 0.0, "/solver/shifting/coefficient", "a number >= 0",
          s.shifting.coefficient);
     check_sound_speed();
+  }
+
+  // The caps a preset puts on dt: dt_max itself, and the viscous condition 0.125 h²/ν_max with
+  // ν_max at least ν_w + ν_S (DESIGN §2). Either forces at least duration / dt steps.
+  void check_step_count() {
+    const SolverSpec& s = spec_.solver;
+    if (!(spec_.duration > 0.0) || !(spec_.dr0 > 0.0) || !(s.dt_max > 0.0)) return;
+    const double by_dt_max = spec_.duration / s.dt_max;
+    if (by_dt_max > kMaxSteps)
+      add("/solver/dt_max",
+          fmt::format("a number >= duration / {:g} = {:.3g} s (at most {:g} time steps)", kMaxSteps,
+                      spec_.duration / kMaxSteps, kMaxSteps),
+          fmt::format("{} s ({:.3g} steps for {} s)", s.dt_max, by_dt_max, spec_.duration));
+    const double h = s.h_over_dr0 * spec_.dr0;
+    const double nu_s = spec_.surface_viscosity.enabled ? resolved_surface_viscosity(spec_) : 0.0;
+    const double nu = s.nu_water + (std::isfinite(nu_s) ? nu_s : 0.0);
+    if (!(nu > 0.0) || !std::isfinite(nu)) return;
+    const double dt_viscous = 0.125 * h * h / nu;
+    const double by_viscosity = spec_.duration / dt_viscous;
+    if (by_viscosity > kMaxSteps) {
+      const double nu_max = kMaxSteps * 0.125 * h * h / spec_.duration;
+      const bool surface = nu_s > s.nu_water;
+      const char* path = !surface ? "/solver/nu_water"
+                         : spec_.surface_viscosity.nu ? "/surface_viscosity/nu"
+                                                      : "/surface_viscosity/coefficient";
+      add(path,
+          fmt::format("a viscosity of at most {:.3g} m^2/s (the viscous time step 0.125 h^2/nu, h = {:g} m, "
+                      "allows at most {:g} steps in {} s)",
+                      nu_max, h, kMaxSteps, spec_.duration),
+          fmt::format("{:g} m^2/s{} (dt = {:.3g} s, {:.3g} steps)", nu, surface ? " (nu_w + nu_S)" : "", dt_viscous,
+                      by_viscosity));
+    }
   }
 
   // WCSPH keeps density errors near 1 % only if c0 >= 10 U (Monaghan 1994); the dam-break
@@ -391,6 +461,24 @@ class Checker {
 
   bool check_particle_count() {
     if (!(spec_.dr0 > 0.0)) return false;
+    // The fill tests every lattice point of a polygon's bounding box: a thin diagonal sliver
+    // holds few particles but may span a vast box.
+    bool box_ok = true;
+    for (std::size_t i = 0; i < spec_.fluid.size(); ++i) {
+      const FluidSpec& f = spec_.fluid[i];
+      if (f.polygon.size() < 3) continue;
+      const Bounds b = bounds(f.polygon);
+      const double points = std::floor((b.hi.x() - b.lo.x()) / spec_.dr0) * std::floor((b.hi.y() - b.lo.y()) / spec_.dr0);
+      if (points > kMaxFillTests) {
+        add(index_path("/fluid", i) + "/polygon",
+            fmt::format("a polygon whose bounding box holds at most {:.3g} lattice points at dr0 = {} m (each is "
+                        "tested when the block is filled)",
+                        kMaxFillTests, spec_.dr0),
+            fmt::format("a box of {} to {} ({:.3g} points)", point(b.lo), point(b.hi), points));
+        box_ok = false;
+      }
+    }
+    if (!box_ok) return false;
     double count = estimated_particle_count(spec_);
     if (count <= kMaxParticles) return true;
     add("/dr0",
@@ -701,7 +789,7 @@ double estimated_particle_count(const CaseSpec& spec) {
   double area = 0.0;
   for (const FluidSpec& f : spec.fluid) {
     if (f.box) area += (f.box->max - f.box->min).cwiseMax(0.0).prod();
-    else if (f.polygon.size() >= 3) area += polygon_area(f.polygon);
+    else if (f.polygon.size() >= 3) area += filled_polygon_area(f.polygon, spec.dr0);
   }
   double wall_particles = 0.0;
   for (const WallSpec& w : case_walls(spec)) {

@@ -29,8 +29,21 @@ inline constexpr double kMaxSoundSpeed = 1.0e5;
 inline constexpr double kMinDensity = 1.0, kMaxDensity = 1.0e5;
 /// Largest |coordinate| of the domain accepted (m): 1000 km holds any flume or coast.
 inline constexpr double kMaxCoordinate = 1.0e6;
+/// Most time steps a run may be made to take by its own caps: duration / dt_max, and the
+/// viscous condition duration / (0.125 h² / ν). 1e8 steps is weeks of wall time for any case
+/// worth simulating (the longest validation run here takes 1e6); more makes no visible progress.
+inline constexpr double kMaxSteps = 1.0e8;
+/// Most BiCGSTAB iterations per ISPH step (solver.ppe.max_iterations): converged solves take
+/// tens to hundreds; more only lengthens a step that will not converge.
+inline constexpr int kMaxPoissonIterations = 1000000;
+/// Wall seconds one BiCGSTAB iteration costs per particle, measured on the dam break at 400
+/// particles (≈ 6 µs per iteration), for the estimate in the message.
+inline constexpr double kPoissonSecondsPerParticleIteration = 1.5e-8;
 /// Largest |gravity| accepted (m/s^2): a hundred Earths covers any centrifuge.
 inline constexpr double kMaxGravity = 1.0e3;
+
+/// Most lattice points the fill may test in one fluid polygon's bounding box.
+inline constexpr double kMaxFillTests = 20.0 * kMaxParticles;
 
 /// Particles the case will hold: fluid area / dr0² plus wall length × layers / dr0
 /// (layers 0 counts as ceil(2·h/dr0), enough to fill the support). 0 when dr0 <= 0.
