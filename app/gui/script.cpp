@@ -138,16 +138,25 @@ GuiScript parse_gui_script(const std::string& text, const std::string& file) {
   return script;
 }
 
-GuiScript read_gui_script(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) {
+GuiScript read_gui_script(const std::filesystem::path& file, std::size_t max_bytes) {
+  auto refused = [&](const std::string& expected, const std::string& found) {
     GuiScript s;
-    s.problems.push_back({file.string(), "", "a readable script file", "none (cannot open it)"});
+    s.problems.push_back({file.string(), "", expected, found});
     return s;
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) return refused("a readable script file", "a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return refused("a readable script file", "none (cannot open it)");
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes)
+      return refused("a script of at most " + std::to_string(max_bytes) + " bytes", "a larger file");
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_gui_script(text.str(), file.string());
+  if (in.bad()) return refused("a readable script file", "a read error");
+  return parse_gui_script(text, file.string());
 }
 
 }  // namespace overtop::app

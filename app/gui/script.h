@@ -43,7 +43,11 @@ struct GuiScript {
 
 /// Parse `text` (the file's contents); problems name `file` and the line.
 GuiScript parse_gui_script(const std::string& text, const std::string& file);
-/// Read and parse `file`.
-GuiScript read_gui_script(const std::filesystem::path& file);
+/// Scripts are a few dozen lines; a larger file (a log given by mistake, /dev/zero) is refused
+/// before it fills memory. Read in chunks, since a pipe or device has no size to check first.
+inline constexpr std::size_t kMaxGuiScriptBytes = 1u << 20;
+/// Read and parse `file`; one problem, and no actions, when it is not a readable file of at
+/// most `max_bytes`.
+GuiScript read_gui_script(const std::filesystem::path& file, std::size_t max_bytes = kMaxGuiScriptBytes);
 
 }  // namespace overtop::app

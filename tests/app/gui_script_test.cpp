@@ -4,6 +4,9 @@
 
 #include "app/gui/script.h"
 
+#include <filesystem>
+#include <fstream>
+
 // Built only with the GUI (app/CMakeLists.txt: GLFW, X11 and ImGui found).
 #ifdef OVERTOP_HAS_GUI
 
@@ -40,6 +43,34 @@ TEST(GuiScript, EveryBadLineIsOneProblemWithItsLine) {
   EXPECT_EQ(s.problems[2].pointer, "line 3");
   EXPECT_NE(s.problems[0].expected.find("screenshot"), std::string::npos);
   EXPECT_TRUE(s.actions.empty());
+}
+
+// Files a script cannot be: too large (a regular file, a device with no end), a directory, none.
+// One problem naming the file, no actions, and nothing read past the limit.
+TEST(GuiScript, OversizedOrUnreadableFilesAreRefused) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "overtop_gui_script_limits";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path big = dir / "big.txt";
+  {
+    std::ofstream out(big);
+    for (int i = 0; i < 200; ++i) out << "wait 1\n";
+  }
+  struct Case {
+    std::filesystem::path file;
+    std::size_t limit;
+    std::string expected;
+  };
+  for (const Case& c : {Case{big, 1000, "a script of at most 1000 bytes"},
+                        Case{"/dev/zero", kMaxGuiScriptBytes, "a script of at most 1048576 bytes"},
+                        Case{dir, kMaxGuiScriptBytes, "a readable script file"},
+                        Case{dir / "missing.txt", kMaxGuiScriptBytes, "a readable script file"}}) {
+    const GuiScript s = read_gui_script(c.file, c.limit);
+    ASSERT_EQ(s.problems.size(), 1u) << c.file;
+    EXPECT_EQ(s.problems[0].file, c.file.string());
+    EXPECT_EQ(s.problems[0].expected, c.expected) << c.file;
+    EXPECT_TRUE(s.actions.empty());
+  }
+  EXPECT_TRUE(read_gui_script(big, 2000).problems.empty());  // 1400 bytes: under the limit
 }
 
 #endif  // OVERTOP_HAS_GUI
