@@ -137,6 +137,14 @@ class DuplicateKeys {
     return true;
   }
 
+  /// The pointer of the value being read now: where a number too large for a double is (the
+  /// parser throws before its callback sees the value).
+  std::string pointer_being_read() const {
+    if (open_.empty()) return "";
+    const Open& top = open_.back();
+    return top.object ? child_pointer(top.pointer, top.key) : child_pointer(top.pointer, top.index);
+  }
+
  private:
   struct Open {
     std::string pointer;
@@ -166,15 +174,30 @@ std::optional<json> parse_json(std::string_view text, const std::string& file,
                         "deeper nesting"});
     return std::nullopt;
   }
+  DuplicateKeys duplicates(file, problems);
   try {
-    DuplicateKeys duplicates(file, problems);
     json doc = json::parse(text, std::ref(duplicates));
     return doc;
   } catch (const json::parse_error& e) {
     // e.byte is the 1-based index of the last byte read, the one that broke the syntax.
     std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
     problems.push_back({file, at_line_column(text, offset), "valid JSON", parser_reason(e.what())});
-  } catch (const json::exception& e) {  // e.g. out_of_range 406: a number too large for a double
+  } catch (const json::out_of_range& e) {  // 406: a number too large for a double ("1e400")
+    // nlohmann gives no position: the JSON pointer from the keys read so far, and the line and
+    // column of the literal, which its message quotes.
+    std::string literal = parser_reason(e.what());
+    if (auto q = literal.find('\''); q != std::string::npos)
+      literal = literal.substr(q + 1, literal.rfind('\'') > q ? literal.rfind('\'') - q - 1 : std::string::npos);
+    std::size_t at = std::string_view::npos;
+    for (std::size_t from = 0; !literal.empty() && (at = text.find(literal, from)) != std::string_view::npos; from = at + 1) {
+      const bool starts = at == 0 || std::string_view(",:[ \t\r\n").find(text[at - 1]) != std::string_view::npos;
+      if (starts) break;
+    }
+    const std::string pointer = duplicates.pointer_being_read();
+    const std::string place = at != std::string_view::npos ? at_line_column(text, at) : "";
+    problems.push_back({file, pointer.empty() ? place : pointer + (place.empty() ? "" : " (" + place + ")"),
+                        "a number within a double's range (|x| <= 1.8e+308)", literal.empty() ? parser_reason(e.what()) : literal});
+  } catch (const json::exception& e) {
     problems.push_back({file, "", "valid JSON", parser_reason(e.what())});
   }
   return std::nullopt;

@@ -151,7 +151,8 @@ TEST(PresetLoader, EmptyFileIsASyntaxError) {
 
 TEST(PresetLoader, NumberTooLargeIsRefused) {
   EXPECT_EQ(problems(load_preset_text(R"({"dr0": 1e400})", "cases/x.json", {})),
-            "cases/x.json: expected valid JSON, found number overflow parsing '1e400'\n");
+            "cases/x.json: /dr0 (line 1, column 9): expected a number within a double's range (|x| <= 1.8e+308), "
+            "found 1e400\n");
 }
 
 TEST(PresetLoader, TopLevelMustBeAnObject) {
@@ -171,7 +172,7 @@ TEST(PresetLoader, UnknownKeyFarFromAnyListsTheKnownOnes) {
   EXPECT_EQ(problems(load_patched({{"output", {{"bitrate", 5}}}})),
             "cases/x.json: /output/bitrate: expected a known key (one of \"fps\", \"playback\", \"width\", "
             "\"height\", \"field\", \"colormap\", \"range\", \"overlay\", \"style\", \"view\", \"title\", "
-            "\"caption\", \"charts\", \"video\", \"png\", \"vtk\"), "
+            "\"caption\", \"charts\", \"video\", \"png\", \"vtk\", \"checkpoint_every\"), "
             "found \"bitrate\"\n");
 }
 
