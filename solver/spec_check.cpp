@@ -21,11 +21,13 @@ namespace overtop::solver {
 namespace {
 
 // Built with += : "[" + std::string&& trips GCC 12's -Wrestrict false positive (bug 105329).
+// 12 significant digits: a computed coordinate (a lattice point lo + (i + ½) dr0) reads 0.105,
+// not its rounding noise 0.10500000000000001, and any value a preset gives reads as written.
 std::string point(const Vec2& p) {
   std::string text = "[";
-  text += fmt::format("{}", p.x());
+  text += fmt::format("{:.12g}", p.x());
   text += ", ";
-  text += fmt::format("{}", p.y());
+  text += fmt::format("{:.12g}", p.y());
   return text + "]";
 }
 std::string box_text(const Box& b) { return point(b.min) + " to " + point(b.max); }
@@ -155,7 +157,7 @@ std::optional<std::string> wall_hit(const Block& block, const Vec2& a, const Vec
       const Real t = (p - a).dot(along);
       const Real side = (p - a).dot(right);
       if (t >= 0.0 && t <= length && side >= clearance && side < band)
-        return "the fluid point " + point(p) + " among the wall's particles, " + fmt::format("{}", side) +
+        return "the fluid point " + point(p) + " among the wall's particles, " + fmt::format("{:.12g}", side) +
                " m on its right-hand side (a wall lays its layers on the right, walking from its"
                " first point to its last: reverse its points?)";
     }
@@ -287,8 +289,11 @@ class Checker {
   void check_step_count() {
     const SolverSpec& s = spec_.solver;
     if (!(spec_.duration > 0.0) || !(spec_.dr0 > 0.0) || !(s.dt_max > 0.0)) return;
+    // Only caps below the default dt_max are to blame: past that, a step count this large comes
+    // from the duration, which the output-instant limit refuses on its own.
+    const double default_dt_max = SolverSpec{}.dt_max;
     const double by_dt_max = spec_.duration / s.dt_max;
-    if (by_dt_max > kMaxSteps)
+    if (by_dt_max > kMaxSteps && s.dt_max < default_dt_max)
       add("/solver/dt_max",
           fmt::format("a number >= duration / {:g} = {:.3g} s (at most {:g} time steps)", kMaxSteps,
                       spec_.duration / kMaxSteps, kMaxSteps),
@@ -299,7 +304,7 @@ class Checker {
     if (!(nu > 0.0) || !std::isfinite(nu)) return;
     const double dt_viscous = 0.125 * h * h / nu;
     const double by_viscosity = spec_.duration / dt_viscous;
-    if (by_viscosity > kMaxSteps) {
+    if (by_viscosity > kMaxSteps && dt_viscous < default_dt_max) {
       const double nu_max = kMaxSteps * 0.125 * h * h / spec_.duration;
       const bool surface = nu_s > s.nu_water;
       const char* path = !surface ? "/solver/nu_water"

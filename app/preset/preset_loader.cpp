@@ -36,9 +36,9 @@ Vec2 vec(const Point& p) { return Vec2(p[0], p[1]); }
 
 std::string point_text(const Point& p) {
   std::string text = "[";  // += rather than "[" + …: GCC 12 -Wrestrict false positive (bug 105329)
-  text += fmt::format("{}", p[0]);
+  text += fmt::format("{:.12g}", p[0]);  // 12 digits: no rounding noise (0.10500000000000001)
   text += ", ";
-  text += fmt::format("{}", p[1]);
+  text += fmt::format("{:.12g}", p[1]);
   return text + "]";
 }
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -119,6 +120,23 @@ TEST(WorkLimits, SliverPolygonWithAVastBoundingBoxIsRefused) {
         problems({{"dr0", dr0}, {"fluid", {{{"polygon", {{0, 0}, {0.6, 0.4}, {0.6, 0.3999}}}}}}});
     expect_has(p, "cases/x.json: /fluid/0/polygon: expected a polygon whose bounding box holds at most 1e+08 "
                   "lattice points at dr0 = " + fmt::format("{}", dr0) + " m");
+  }
+}
+
+}  // namespace overtop::app
+
+namespace overtop::app {
+
+// Computed coordinates and distances in messages read without rounding noise
+// (0.007000000000000001, 0.020999999999999998 before), for several spacings.
+TEST(MessageNumbers, ComputedCoordinatesCarryNoRoundingNoise) {
+  for (const auto& [lo, dr0, expected] : {std::tuple{-0.0105, 0.007, "[-0.007, 0.0035] among the wall's particles, 0.007 m"},
+                                          std::tuple{-0.0315, 0.021, "[-0.021, 0.0105] among the wall's particles, 0.021 m"},
+                                          std::tuple{-0.0165, 0.011, "[-0.011, 0.0055] among the wall's particles, 0.011 m"}}) {
+    const std::string p = problems({{"dr0", dr0}, {"fluid", {{{"box", {{"min", {lo, 0.0}}, {"max", {0.2, 0.3}}}}}}}});
+    expect_has(p, expected);
+    EXPECT_EQ(p.find("0000000"), std::string::npos) << p;
+    EXPECT_EQ(p.find("9999999"), std::string::npos) << p;
   }
 }
 
