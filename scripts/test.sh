@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs, builds (warnings as errors) and runs the test labels CI runs: unit, render, e2e,
-# physics; then the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# physics; then the unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer, and a
+# short libFuzzer run of the input parsers.
 # Every test stage runs even when an earlier one failed; the script says which failed and
 # exits non-zero at the end. Install and build failures stop it at once (nothing to test).
 set -euo pipefail
@@ -27,6 +28,12 @@ sanitizer_unit_tests() {
   ASAN_OPTIONS=detect_leaks=0 build-asan/tests/overtop_unit_tests
 }
 stage sanitizers sanitizer_unit_tests
+
+# libFuzzer on the preset loader + checker, --set, the CSV reader and the gui script parser
+# (fuzz/, clang): 25 s per target here, about 3 min with clang's build of the sources they
+# reach (4 min on 2 shared cores), against the 60 s per target, to keep CI's added time
+# within 3 min; the 10-minute run per target is `scripts/fuzz.sh 600` (README: Fuzzing).
+stage fuzz scripts/fuzz.sh 25
 
 if ((${#failed[@]})); then
   echo "test stages failed: ${failed[*]}"
