@@ -78,7 +78,7 @@ render::ChartSpec time_chart(const CompareChartsSpec& spec, const NoiseMetric& m
   chart.log_y = m.log_y;
   for (const ChartMember& member : members) {
     const fs::path file = member.folder / "diagnostics.csv";
-    const CsvColumns csv = read_csv_columns(file);
+    const CsvColumns csv = read_csv_columns(file, kMaxCsvBytes, NonFinite::Keep);  // a blown-up member writes nan
     render::Series s;
     s.label = member.label;
     s.xs = column(csv, "t [s]", file);
@@ -95,7 +95,7 @@ render::ChartSpec probe_chart(const CompareChartsSpec& spec, const std::string& 
   chart.x_label = "t [s]";
   for (const ChartMember& member : members) {
     const fs::path file = member.folder / "probes" / (probe + ".csv");
-    const CsvColumns csv = read_csv_columns(file);
+    const CsvColumns csv = read_csv_columns(file, kMaxCsvBytes, NonFinite::Keep);  // a blown-up member writes nan
     if (csv.header.size() < 2) throw std::runtime_error(file.string() + ": no value column");
     const std::string& value = csv.header[1];
     chart.y_label = value;

@@ -78,7 +78,7 @@ CsvError::CsvError(fs::path file, std::size_t line, std::size_t column, std::str
       column_(column),
       detail_(detail_text(line, column, expected, found)) {}
 
-CsvColumns parse_csv_columns(const std::string& text, const fs::path& name) {
+CsvColumns parse_csv_columns(const std::string& text, const fs::path& name, NonFinite non_finite) {
   std::string_view rest(text);
   if (rest.substr(0, 3) == "\xEF\xBB\xBF") rest.remove_prefix(3);  // byte-order mark from spreadsheets
   CsvColumns t;
@@ -120,7 +120,7 @@ CsvColumns parse_csv_columns(const std::string& text, const fs::path& name) {
       if (cells[c].empty()) throw CsvError(name, line_no, c + 1, expected, "an empty cell");
       if (ec == std::errc::result_out_of_range)
         throw CsvError(name, line_no, c + 1, expected, cell_text(cells[c]) + " (out of the range of a double)");
-      if (ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v))
+      if (ec != std::errc() || end != cell.data() + cell.size() || (!std::isfinite(v) && non_finite == NonFinite::Refuse))
         throw CsvError(name, line_no, c + 1, expected, cell_text(cells[c]));
       by_index[c]->push_back(v);
     }
@@ -129,8 +129,8 @@ CsvColumns parse_csv_columns(const std::string& text, const fs::path& name) {
   return t;
 }
 
-CsvColumns read_csv_columns(const fs::path& path, std::uintmax_t max_bytes) {
-  return parse_csv_columns(read_limited(path, max_bytes), path);
+CsvColumns read_csv_columns(const fs::path& path, std::uintmax_t max_bytes, NonFinite non_finite) {
+  return parse_csv_columns(read_limited(path, max_bytes), path, non_finite);
 }
 
 }  // namespace overtop::app

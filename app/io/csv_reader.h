@@ -47,9 +47,14 @@ struct CsvColumns {
 /// Reads `path`; throws CsvError for everything wrong with it (unreadable, larger than
 /// `max_bytes`, no header, an empty or repeated header name, a row with too few or too many
 /// cells, a cell that is not a finite number).
-CsvColumns read_csv_columns(const std::filesystem::path& path, std::uintmax_t max_bytes = kMaxCsvBytes);
+/// `non_finite`: Keep reads "nan" and "inf" as such — for a run's own CSVs, where a blow-up writes
+/// them and a chart should draw what is finite — instead of refusing them as in measured data.
+enum class NonFinite { Refuse, Keep };
+CsvColumns read_csv_columns(const std::filesystem::path& path, std::uintmax_t max_bytes = kMaxCsvBytes,
+                            NonFinite non_finite = NonFinite::Refuse);
 
 /// The same for text already in memory; `name` is how errors name it.
-CsvColumns parse_csv_columns(const std::string& text, const std::filesystem::path& name);
+CsvColumns parse_csv_columns(const std::string& text, const std::filesystem::path& name,
+                             NonFinite non_finite = NonFinite::Refuse);
 
 }  // namespace overtop::app

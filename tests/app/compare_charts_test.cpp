@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 namespace overtop::app {
@@ -94,6 +95,33 @@ TEST(CompareCharts, MissingCsvNamesTheFile) {
     FAIL() << "no exception";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("no_such_folder/diagnostics.csv"), std::string::npos) << e.what();
+  }
+}
+
+// A member that blew up writes nan/inf into its CSVs (CsvWriter's %.9g): its charts draw the
+// finite part instead of failing the whole chart set ("charts failed"), for several such rows.
+TEST(CompareCharts, AMemberThatBlewUpIsChartedWhereFinite) {
+  for (const char* bad : {"nan", "-nan", "inf", "-inf"}) {
+    const fs::path blown = member_folder(std::string("blown_") + bad, 1e-3);
+    {
+      std::ofstream d(blown / "diagnostics.csv", std::ios::app);
+      d << "1.1," << bad << "," << bad << ",0.01,0," << bad << "\n";
+      std::ofstream p(blown / "probes" / "gauge.csv", std::ios::app);
+      p << "1.5," << bad << "," << bad << "\n";
+    }
+    CompareChartsSpec spec;
+    spec.case_name = "tank";
+    spec.noise_window_start = 0.5;
+    spec.probes = {"gauge"};
+    const std::vector<ChartMember> members = {{"ok", member_folder("ok", 2e-3), std::nullopt, "", {}},
+                                              {"blown", blown, std::nullopt, "", {}}};
+    std::vector<NamedChart> charts;
+    ASSERT_NO_THROW(charts = compare_charts(spec, members)) << bad;
+    const NamedChart& v = find(charts, "charts/noise_surface_velocity.png");
+    ASSERT_EQ(v.spec.series.size(), 2u);
+    EXPECT_EQ(v.spec.series[1].ys.size(), 12u);  // the non-finite row is kept as a gap
+    ASSERT_TRUE(v.spec.y_range.has_value());
+    EXPECT_TRUE(std::isfinite(v.spec.y_range->at(0)) && std::isfinite(v.spec.y_range->at(1))) << bad;
   }
 }
 
