@@ -293,7 +293,7 @@ int main(int argc, char** argv) {
   if (*check) return check_presets(check_files, sets);
   if (*run) {
     if (!*resume_option && !*preset_option) {
-      std::cerr << "overtop run: a preset file is required (or --resume RUN_FOLDER); see overtop run --help\n";
+      std::cerr << "overtop: preset is required; see overtop --help\n";
       return kExitBadInput;
     }
     if (*resume_option) {

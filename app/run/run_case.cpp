@@ -331,7 +331,10 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   }
   progress.done();
   // Stopped by Ctrl-C or SIGTERM: the state where it stopped, so that --resume goes on from there.
-  if (run.status() == RunStatus::Interrupted) checkpoint();
+  // Not when stopped inside an ISPH Poisson solve: that state is the step's start with its
+  // scratch half-done, which a resumed run is not shown to continue bit for bit (the last
+  // periodic restart file, if any, stays).
+  if (run.status() == RunStatus::Interrupted && !run.stopped_mid_step()) checkpoint();
 
   queue.close();
   if (renderer) {

@@ -77,6 +77,8 @@ class CaseRun {
   const solver::Simulation& simulation() const { return *sim_; }
   RunStatus status() const { return status_; }
   const std::string& message() const { return message_; }
+  /// Stopped inside a step (an ISPH Poisson solve): the state is not one a step ends with.
+  bool stopped_mid_step() const { return status_ == RunStatus::Interrupted && !report_.message.empty(); }
   /// Wall time spent constructing, stepping and recording this run, in s.
   double busy_seconds() const { return busy_seconds_; }
 

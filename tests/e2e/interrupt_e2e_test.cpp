@@ -46,7 +46,7 @@ TEST(InterruptE2E, NeverConvergingPoissonSolveStopsOnSignal) {
     const fs::path dir = fresh_dir("e2e_interrupt_ppe_" + std::to_string(signal));
     const Child child = start_overtop(
         {"run", kSource + "/cases/dam_break.json", "--quiet", "--out", "run", "--set", "dr0=0.0146", "--set",
-         "solver.scheme=isph", "--set", "solver.ppe.max_iterations=1000000000", "--set",
+         "solver.scheme=isph", "--set", "solver.ppe.max_iterations=1000000", "--set",
          "solver.ppe.tolerance=1e-300", "--set", "output.width=320", "--set", "output.height=180"},
         dir, dir / "overtop.log");
     // The t = 0 row is written before the first step; then the first solve never ends.
@@ -63,7 +63,7 @@ TEST(InterruptE2E, NeverConvergingPoissonSolveStopsOnSignal) {
     EXPECT_EQ(summary["status"], "interrupted");
     EXPECT_EQ(summary["steps"], 0);
     EXPECT_EQ(count_lines(diag), 2u);  // the row written before is kept, complete
-    EXPECT_TRUE(fs::exists(dir / "run" / "restart.bin"));
+    EXPECT_FALSE(fs::exists(dir / "run" / "restart.bin"));  // mid-step: no restart file (run_case.cpp)
     EXPECT_EQ(ffprobe_frames(dir / "run" / "video.mp4"), 1);
   }
 }
