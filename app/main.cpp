@@ -64,6 +64,7 @@ int exit_code(RunStatus status) {
 }
 
 int check_presets(const std::vector<std::string>& files, const std::vector<std::string>& sets) {
+  const ImmediateInterrupts immediate;  // check writes nothing: Ctrl-C ends it where it is
   int bad = 0;
   for (const std::string& f : files) {
     LoadResult r = load_preset(f, sets);
@@ -79,7 +80,10 @@ int check_presets(const std::vector<std::string>& files, const std::vector<std::
 }
 
 int run_preset(const std::string& file, const std::vector<std::string>& sets, const RunOptions& options) {
-  LoadResult r = load_preset(file, sets);
+  LoadResult r = [&] {
+    const ImmediateInterrupts immediate;  // nothing written yet; its data files may be large
+    return load_preset(file, sets);
+  }();
   if (!r.ok()) {
     std::cerr << format_problems(r.problems);
     return kExitBadInput;
@@ -105,7 +109,10 @@ int run_preset(const std::string& file, const std::vector<std::string>& sets, co
 // Under mpirun every rank plans the same compare; rank 0 alone speaks (`speaks`).
 int compare_preset(const CompareRequest& request, const CompareOptions& options, const Spread& spread) {
   const bool speaks = spread.rank == 0;
-  ComparePlanResult planned = plan_compare(request);
+  ComparePlanResult planned = [&] {
+    const ImmediateInterrupts immediate;  // nothing written yet
+    return plan_compare(request);
+  }();
   if (!planned.ok()) {
     if (speaks) std::cerr << format_problems(planned.problems);
     return kExitBadInput;
@@ -187,9 +194,15 @@ int main(int argc, char** argv) {
 
   CLI::App* run = app.add_subcommand("run", "Run a preset into a run folder (out/<name>/)");
   std::string preset;
-  run->add_option("preset", preset, "Preset JSON file (see cases/)")->required();
-  run->add_option("--out", out_dir, "Run folder (default out/<name>/, numbered if it exists)");
-  run->add_flag("--overwrite", options.overwrite, "Allow --out to name a folder that is not empty");
+  std::string resume_dir;
+  CLI::Option* preset_option = run->add_option("preset", preset, "Preset JSON file (see cases/)");
+  CLI::Option* out_option = run->add_option("--out", out_dir, "Run folder (default out/<name>/, numbered if it exists)");
+  CLI::Option* overwrite_option =
+      run->add_flag("--overwrite", options.overwrite, "Allow --out to name a folder that is not empty");
+  CLI::Option* resume_option = run->add_option(
+      "--resume", resume_dir,
+      "Continue the stopped run in this run folder from its restart.bin (preset: the folder's resolved.json)");
+  resume_option->excludes(out_option)->excludes(overwrite_option);
   run->add_option("--set", sets, "Override a preset value: key.path=value (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 256));
   run->add_flag("--quiet", options.quiet, "No progress line");
@@ -278,6 +291,16 @@ int main(int argc, char** argv) {
   }
 #endif
   if (*check) return check_presets(check_files, sets);
-  if (*run) return run_preset(preset, sets, options);
+  if (*run) {
+    if (!*resume_option && !*preset_option) {
+      std::cerr << "overtop: preset is required; see overtop --help\n";
+      return kExitBadInput;
+    }
+    if (*resume_option) {
+      options.resume = resume_dir;
+      if (!*preset_option) preset = (std::filesystem::path(resume_dir) / "resolved.json").string();
+    }
+    return run_preset(preset, sets, options);
+  }
   return kExitBadInput;
 }

@@ -84,6 +84,12 @@ StepReport IsphScheme::step(State& state, StepProfile& profile) {
   report.iterations = solve.iterations;
   report.residual = solve.residual;
   report.solve_seconds = solve.seconds;
+  if (!solve.converged && poisson_solver_.cancelled()) {  // Ctrl-C inside the solve
+    restore_start_of_step(p);
+    report.status = StepStatus::Stopped;
+    report.message = "stopped during the pressure Poisson solve";
+    return report;
+  }
   if (!solve.converged) {
     restore_start_of_step(p);
     std::ostringstream o;
@@ -276,6 +282,18 @@ void IsphScheme::restore_start_of_step(Particles& p) {
     p.position[i] = p.position0[i];
     p.velocity[i] = p.velocity0[i];
   }
+}
+
+// The grid, the Poisson system and the warm start are rebuilt from the particles at every step
+// (find_neighbours copies p.pressure), so only the once-only conversion is state.
+void IsphScheme::save_state(StateWriter& w) const {
+  w.put_tag("ISPH");
+  w.put(incompressible_);
+}
+
+void IsphScheme::restore_state(StateReader& r) {
+  r.expect_tag("ISPH", "ISPH scheme");
+  r.get(incompressible_);
 }
 
 }  // namespace overtop::solver

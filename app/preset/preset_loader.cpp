@@ -36,9 +36,9 @@ Vec2 vec(const Point& p) { return Vec2(p[0], p[1]); }
 
 std::string point_text(const Point& p) {
   std::string text = "[";  // += rather than "[" + …: GCC 12 -Wrestrict false positive (bug 105329)
-  text += fmt::format("{}", p[0]);
+  text += fmt::format("{:.12g}", p[0]);  // 12 digits: no rounding noise (0.10500000000000001)
   text += ", ";
-  text += fmt::format("{}", p[1]);
+  text += fmt::format("{:.12g}", p[1]);
   return text + "]";
 }
 
@@ -430,6 +430,9 @@ void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out)
   out.video = obj.boolean("video", out.video);
   out.png = obj.boolean("png", out.png);
   out.vtk = obj.boolean("vtk", out.vtk);
+  out.checkpoint_every = obj.number("checkpoint_every", out.checkpoint_every);
+  need(obj, "checkpoint_every", out.checkpoint_every >= 0.0 && std::isfinite(out.checkpoint_every),
+       "a number >= 0 (simulated seconds between restart files; 0: only at Ctrl-C/SIGTERM)", out.checkpoint_every);
 }
 
 void read_preset(JsonObject root, const std::string& default_name, const std::filesystem::path& preset_dir,
