@@ -33,7 +33,8 @@ stage sanitizers sanitizer_unit_tests
 # (fuzz/, clang): 25 s per target here, about 3 min with clang's build of the sources they
 # reach (4 min on 2 shared cores), against the 60 s per target, to keep CI's added time
 # within 3 min; the 10-minute run per target is `scripts/fuzz.sh 600` (README: Fuzzing).
-stage fuzz scripts/fuzz.sh 25
+# Leak checking off for the reason given above; the 10-minute run keeps it.
+stage fuzz env ASAN_OPTIONS=detect_leaks=0 scripts/fuzz.sh 25
 
 if ((${#failed[@]})); then
   echo "test stages failed: ${failed[*]}"

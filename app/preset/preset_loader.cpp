@@ -9,6 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -44,6 +47,61 @@ std::string point_text(const Point& p) {
 
 bool is_under(const std::string& pointer, const std::string& root) {
   return pointer == root || pointer.rfind(root + "/", 0) == 0;
+}
+
+// The pointers of problems already reported, to tell in O(log n) whether a later problem lies
+// at, under or above one of them (a preset with 1e5 bad points would otherwise take minutes).
+class ReportedPointers {
+ public:
+  explicit ReportedPointers(const std::vector<Problem>& problems) {
+    for (const Problem& p : problems) pointers_.insert(p.pointer);
+  }
+  bool covers(const std::string& path) const {
+    if (pointers_.count("")) return true;  // the whole document was refused
+    for (std::size_t cut = path.size(); cut != std::string::npos && cut > 0; cut = path.rfind('/', cut - 1))
+      if (pointers_.count(path.substr(0, cut))) return true;  // at or under a reported one
+    const auto below = pointers_.lower_bound(path + "/");
+    return below != pointers_.end() && below->rfind(path + "/", 0) == 0;  // above a reported one
+  }
+
+ private:
+  std::set<std::string> pointers_;
+};
+
+// The same problem at many elements of one array (every point of a polyline, say) is shown for
+// the first few elements and then counted, so the message stays readable and short.
+std::vector<Problem> collapse_repeats(std::vector<Problem> problems) {
+  constexpr std::size_t kShown = 5;
+  auto group_of = [](const Problem& p) -> std::optional<std::string> {
+    const std::size_t slash = p.pointer.rfind('/');
+    if (slash == std::string::npos || slash + 1 == p.pointer.size()) return std::nullopt;
+    if (!std::all_of(p.pointer.begin() + static_cast<std::ptrdiff_t>(slash) + 1, p.pointer.end(),
+                     [](unsigned char c) { return std::isdigit(c) != 0; }))
+      return std::nullopt;
+    return p.file + '\n' + p.pointer.substr(0, slash) + '\n' + p.expected;
+  };
+  std::map<std::string, std::size_t> total, seen;
+  for (const Problem& p : problems)
+    if (auto g = group_of(p)) ++total[*g];
+  std::vector<Problem> kept;
+  for (Problem& p : problems) {
+    const auto g = group_of(p);
+    if (!g || total[*g] <= kShown + 1) {
+      kept.push_back(std::move(p));
+      continue;
+    }
+    const std::size_t n = ++seen[*g];
+    if (n > kShown) continue;
+    const std::string array = p.pointer.substr(0, p.pointer.rfind('/'));
+    const std::string expected = p.expected;
+    const std::string file = p.file;
+    kept.push_back(std::move(p));
+    if (n == kShown)
+      kept.push_back({file, array, expected,
+                      fmt::format("the same at {} more elements of this array (the first {} are above)",
+                                  total[*g] - kShown, kShown)});
+  }
+  return kept;
 }
 
 // Problems the loader itself finds in a value it read (ranges that are not the solver's business).
@@ -565,14 +623,10 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
 
   // A value the reader already refused was replaced by its default; what check() says about
   // it (or about what contains it) would be noise.
-  auto already_reported = [&](const std::string& path) {
-    for (const Problem& p : reader.problems())
-      if (is_under(path, p.pointer) || is_under(p.pointer, path)) return true;
-    return false;
-  };
+  const ReportedPointers already_reported(reader.problems());
   std::vector<solver::SpecProblem> spec_problems = solver::check(preset.spec);
   for (const solver::SpecProblem& p : spec_problems)
-    if (!already_reported(p.path)) found.push_back({file, p.path, p.expected, p.found});
+    if (!already_reported.covers(p.path)) found.push_back({file, p.path, p.expected, p.found});
   if (spec_problems.empty())
     if (auto p = memory_problem(preset.spec, file)) found.push_back(*p);
 
@@ -580,6 +634,7 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
     for (std::size_t i = 0; i < override_roots.size(); ++i)
       if (is_under(p.pointer, override_roots[i])) p.file = root_flags[i];
   result.problems.insert(result.problems.end(), found.begin(), found.end());
+  result.problems = collapse_repeats(std::move(result.problems));
 
   if (result.problems.empty()) {
     result.warnings = std::move(window_warnings);

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/preset/preset_loader.h"
+#include "tests/support/minimal_preset.h"
 
 namespace overtop::app {
 namespace {
@@ -14,14 +15,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-LoadResult load_patched(const json& patch) {
-  std::ifstream in(fs::path(OVERTOP_SOURCE_DIR) / "tests/app/data/minimal.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  json doc = json::parse(text.str());
-  doc.merge_patch(patch);
-  return load_preset_text(doc.dump(2), "cases/x.json", {});
-}
+using test::load_patched;
 
 std::string problems(const LoadResult& r) { return format_problems(r.problems); }
 

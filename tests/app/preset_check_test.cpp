@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "app/preset/preset_loader.h"
+#include "tests/support/minimal_preset.h"
 #include "solver/spec_check.h"
 
 namespace overtop::app {
@@ -18,16 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const fs::path kData = fs::path(OVERTOP_SOURCE_DIR) / "tests/app/data";
-
-LoadResult load_patched(const json& patch) {
-  std::ifstream in(kData / "minimal.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  json doc = json::parse(text.str());
-  doc.merge_patch(patch);
-  return load_preset_text(doc.dump(2), "cases/x.json", {});
-}
+using test::load_patched;
 
 std::string problems(const json& patch) { return format_problems(load_patched(patch).problems); }
 

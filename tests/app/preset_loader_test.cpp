@@ -1,5 +1,6 @@
 // Preset loading: one test per class of bad input, each asserting the exact line the user sees.
 #include "app/preset/preset_loader.h"
+#include "tests/support/minimal_preset.h"
 
 #include <gtest/gtest.h>
 
@@ -23,13 +24,7 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
-// The minimal preset with `patch` merged in (RFC 7386: objects merge, arrays are replaced),
-// loaded as if it were cases/x.json.
-LoadResult load_patched(const json& patch, const std::vector<std::string>& sets = {}) {
-  json doc = json::parse(read_text(kData / "minimal.json"));
-  doc.merge_patch(patch);
-  return load_preset_text(doc.dump(2), "cases/x.json", sets);
-}
+using test::load_patched;
 
 std::string problems(const LoadResult& result) { return format_problems(result.problems); }
 

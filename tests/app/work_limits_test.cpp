@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "app/preset/preset_loader.h"
+#include "tests/support/minimal_preset.h"
 #include "solver/case_builder.h"
 #include "solver/spec_check.h"
 
@@ -23,16 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-const fs::path kData = fs::path(OVERTOP_SOURCE_DIR) / "tests/app/data";
-
-LoadResult load_patched(const json& patch) {
-  std::ifstream in(kData / "minimal.json");
-  std::stringstream text;
-  text << in.rdbuf();
-  json doc = json::parse(text.str());
-  doc.merge_patch(patch);
-  return load_preset_text(doc.dump(2), "cases/x.json", {});
-}
+using test::load_patched;
 
 std::string problems(const json& patch) { return format_problems(load_patched(patch).problems); }
 
@@ -41,6 +33,34 @@ void expect_has(const std::string& text, const std::string& part) {
 }
 
 }  // namespace
+
+// One bad value repeated over a long polyline (the reader's "[x, y]" and check()'s "a point
+// different from the one before"): a few lines, then a count, and no time quadratic in the points
+// (20000 took 80 s when each check() problem was compared with every reader problem).
+TEST(WorkLimits, TheSameProblemAtManyPointsIsShownOnceAndCounted) {
+  for (std::size_t n : {std::size_t{8}, std::size_t{2000}, std::size_t{20000}}) {
+    json nulls = json::array(), repeats = json::array();
+    for (std::size_t i = 0; i < n; ++i) {
+      nulls.push_back({nullptr, 1.0});
+      repeats.push_back({0.1, 0.1});
+    }
+    for (const json& points : {nulls, repeats}) {
+      const LoadResult r = load_patched({{"walls", json::array({{{"points", points}}})}});
+      ASSERT_FALSE(r.ok());
+      const std::string text = format_problems(r.problems);
+      EXPECT_LE(r.problems.size(), 8u) << text;
+      expect_has(text, "cases/x.json: /walls/0/points: expected ");
+      expect_has(text, fmt::format("found the same at {} more elements of this array (the first 5 are above)",
+                                   points == nulls ? n - 5 : n - 6));
+    }
+  }
+  // Problems at different arrays, or different problems, are each shown.
+  const std::string two = problems(json::parse(R"({"walls": [{"points": [[null, 1], [0, 0], [null, 2]]},
+                                                              {"points": [[0, 0], [null, 3]]}]})"));
+  expect_has(two, "/walls/0/points/0: expected [x, y]");
+  expect_has(two, "/walls/0/points/2: expected [x, y]");
+  expect_has(two, "/walls/1/points/1: expected [x, y]");
+}
 
 // minimal.json runs 0.1 s: 1e8 steps allow dt_max down to 1e-9 s.
 TEST(WorkLimits, TinyDtMaxIsRefusedWithTheStepCount) {

@@ -17,12 +17,6 @@ namespace {
 const std::string kSource = OVERTOP_SOURCE_DIR;
 const std::string kDamBreak = kSource + "/cases/dam_break.json";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = scratch_dir(name);
-  fs::create_directories(d);
-  return d;
-}
-
 struct Refused {
   std::vector<std::string> args;
   std::string says;  // the start of the one line on stderr

@@ -21,12 +21,6 @@ const std::string kSource = OVERTOP_SOURCE_DIR;
 constexpr int kInstants = 31;
 constexpr int kWidth = 320, kHeight = 180;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = scratch_dir(name);
-  fs::create_directories(d);
-  return d;
-}
-
 std::vector<std::string> tiny_still_water(const std::string& command, std::vector<std::string> extra = {}) {
   std::vector<std::string> args{command, kSource + "/cases/still_water.json", "--quiet",
                                 "--set", "dr0=0.02", "--set", "duration=0.6",

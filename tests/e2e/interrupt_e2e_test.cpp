@@ -20,13 +20,6 @@ namespace {
 
 const std::string kSource = OVERTOP_SOURCE_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = scratch_dir(name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 // Seconds from the signal to the child's exit, and its exit code.
 std::pair<double, int> signal_and_wait(const Child& child, int signal) {
   const auto t0 = Clock::now();

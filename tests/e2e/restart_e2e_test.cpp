@@ -23,13 +23,6 @@ namespace {
 
 const std::string kSource = OVERTOP_SOURCE_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = scratch_dir(name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
 // CI-sized: the dam break at 200 particles for 0.4 s (121 instants), the 1:3 seawall at
 // dr0 = 2 cm for 1.2 s (paddle with absorption, gauges, run-up, overtopping gate, breaking and
 // reflection analysis), each a few seconds.

@@ -16,12 +16,6 @@ namespace {
 
 const std::string kSource = OVERTOP_SOURCE_DIR;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = scratch_dir(name);
-  fs::create_directories(d);
-  return d;
-}
-
 std::vector<std::string> tiny_dam_break(std::vector<std::string> extra = {}) {
   std::vector<std::string> args{"run", kSource + "/cases/dam_break.json", "--quiet",
                                 "--set", "dr0=0.0146", "--set", "duration=0.03",

@@ -30,6 +30,13 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   return dir;
 }
 
+// An empty scratch folder that exists (for a run's --out or a test's own files).
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path dir = scratch_dir(name);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // Runs cases/<preset> with `sets` into a fresh scratch folder (video off unless asked) and
 // returns the folder; fails the test if the preset does not load or the run does not complete.
 inline std::filesystem::path run_preset(const std::string& preset, std::vector<std::string> sets,
