@@ -3,7 +3,8 @@
 set -euo pipefail
 # A fresh Debian 12 lacks two that no listed package depends on (apt skips Recommends here):
 # libxrandr-dev for GLFW's X11 header, python3-numpy for VTK's numpy_support in the VTK checks.
-# clang-14 builds the libFuzzer targets (fuzz/, scripts/fuzz.sh).
+# clang-14 builds the libFuzzer targets (fuzz/, scripts/fuzz.sh); their runtime (libFuzzer, ASan,
+# UBSan for clang) is libclang-rt-14-dev, which clang-14 only recommends.
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
@@ -12,7 +13,7 @@ packages=(
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev
   libopenmpi-dev openmpi-bin
   ffmpeg python3-vtk9 python3-numpy xvfb
-  clang-14
+  clang-14 libclang-rt-14-dev
 )
 missing=()
 for p in "${packages[@]}"; do
