@@ -1,13 +1,10 @@
 #pragma once
 // Puts a CPU-drawn Frame (the splatted particles and walls) into the GL framebuffer: one
-// texture upload and one full-viewport quad, under which ImGui then draws the overlay.
-#include <memory>
+// texture upload and one framebuffer blit, over which the fluid pass and ImGui then draw.
 
 #include "render/frame.h"
 
 namespace overtop::render {
-
-class ShaderProgram;
 
 class FrameTexture {
  public:
@@ -16,13 +13,12 @@ class FrameTexture {
   FrameTexture(const FrameTexture&) = delete;
   FrameTexture& operator=(const FrameTexture&) = delete;
 
-  /// Upload `image` and draw it over the whole current viewport, pixel for pixel.
+  /// Upload `image` and copy it into the framebuffer's first rows, pixel for pixel.
   void draw(const Frame& image);
 
  private:
-  std::unique_ptr<ShaderProgram> program_;
   unsigned texture_ = 0;
-  unsigned vertex_array_ = 0;
+  unsigned framebuffer_ = 0;  // reads texture_ for the blit
   int width_ = 0;
   int height_ = 0;
 };

@@ -72,6 +72,9 @@ void GlContext::make_current(int width, int height) {
     buffer_.resize(static_cast<std::size_t>(bound_w) * bound_h * 4);
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, bound_w, bound_h))
       throw std::runtime_error("GlContext: OSMesaMakeCurrent failed for " + size_text(bound_w, bound_h));
+    // Rows top-down in buffer_, as OSMesa holds them: glFinish copies them without flipping
+    // and the frame is read with row copies.
+    OSMesaPixelStore(OSMESA_Y_UP, 0);
     bound_width_ = bound_w;
     bound_height_ = bound_h;
   }
@@ -82,14 +85,18 @@ void GlContext::make_current(int width, int height) {
 
 void GlContext::read(Frame& out) {
   check_thread();
-  // glFinish makes llvmpipe finish and OSMesa copy its colour buffer into buffer_. Rows are
-  // bottom-up; the frame is the bottom-left width_ x height_ of a bound_width_-wide buffer.
+  // glFinish makes llvmpipe finish and OSMesa copy its colour buffer into buffer_, top row
+  // first. The frame is GL's bottom-left width_ × height_, so the last height_ rows.
   glFinish();
   out.resize(width_, height_);
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
   const std::size_t stride = static_cast<std::size_t>(bound_width_) * 4;
-  for (int y = 0; y < height_; ++y)
-    std::memcpy(out.row(y), buffer_.data() + static_cast<std::size_t>(height_ - 1 - y) * stride, row_bytes);
+  const std::uint8_t* top = buffer_.data() + static_cast<std::size_t>(bound_height_ - height_) * stride;
+  if (row_bytes == stride) {
+    std::memcpy(out.rgba.data(), top, row_bytes * height_);
+    return;
+  }
+  for (int y = 0; y < height_; ++y) std::memcpy(out.row(y), top + static_cast<std::size_t>(y) * stride, row_bytes);
 }
 
 }  // namespace overtop::render

@@ -25,7 +25,7 @@ class GlContext {
   /// Draw the next frame at width×height: the viewport is set to it, in the bottom-left corner
   /// of the buffer (bound once at the largest size asked for, grown when needed).
   void make_current(int width, int height);
-  /// Finish drawing and copy the buffer into `out`, flipped to top-down rows.
+  /// Finish drawing and copy the frame (top row first) into `out`.
   void read(Frame& out);
 
   int width() const { return width_; }
