@@ -25,7 +25,10 @@ Real runup_on_face(const Particles& p, const Vec2& toe, const Vec2& top, Real st
     if ((x - toe).dot(left) < 0.0) continue;
     if (distance_to_segment(x, toe, top) <= contact) highest = std::max(highest, x[1]);
   }
-  return highest - still_level;
+  // Water over the crest is within `contact` of the face's top end and sits up to 1.5·dr0 above
+  // it (it read 0.044 m on a 0.03 m crest); a run-up gauge on a face ends at the crest, as a
+  // laboratory's step gauge does, so the crest is the most it reads.
+  return std::min(highest, top[1]) - still_level;
 }
 
 void RunupGauge::observe(const State& state) {

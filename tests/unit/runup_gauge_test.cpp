@@ -43,6 +43,15 @@ TEST(RunupGauge, HighestFluidInContactWithTheFace) {
               1e-12);
 }
 
+TEST(RunupGauge, WaterOverTheCrestReadsTheCrest) {
+  // The whole face wet and a sheet crossing the crest, its particles within 1.5·dr0 of the face's
+  // top end but above it: the gauge ends at the crest and reads Rc, not the sheet's height.
+  Particles p = wet_face(kTop[1]);
+  for (int k = 0; k < 3; ++k)
+    p.add(kTop + Vec2((k - 1) * 0.5 * kDr0, (0.5 + 0.4 * k) * kDr0), Vec2::Zero(), 1000.0, 0.1, ParticleKind::Fluid);
+  EXPECT_NEAR(runup_on_face(p, kToe, kTop, kLevel, 1.5 * kDr0), kTop[1] - kLevel, 1e-12);
+}
+
 TEST(RunupGauge, RunningMaximumAndColumns) {
   RunupGauge gauge("runup", kToe, kTop, kLevel, kDr0);
   ASSERT_EQ(gauge.columns().size(), 2u);
