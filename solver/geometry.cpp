@@ -14,6 +14,24 @@ Real distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - (a + t * ab)).norm();
 }
 
+// Liang–Barsky: clip the parameter range [0, 1] against each slab of the box.
+bool segment_meets_box(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi) {
+  Real t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  for (int k = 0; k < 2; ++k) {
+    if (d[k] == 0.0) {
+      if (a[k] < lo[k] || a[k] > hi[k]) return false;
+      continue;
+    }
+    Real enter = (lo[k] - a[k]) / d[k], leave = (hi[k] - a[k]) / d[k];
+    if (enter > leave) std::swap(enter, leave);
+    t0 = std::max(t0, enter);
+    t1 = std::min(t1, leave);
+    if (t0 > t1) return false;
+  }
+  return true;
+}
+
 Real distance_to_polyline(const Vec2& p, const std::vector<Vec2>& points) {
   Real d = std::numeric_limits<Real>::max();
   for (std::size_t s = 0; s + 1 < points.size(); ++s)

@@ -13,6 +13,8 @@ namespace overtop::solver {
 Real distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 // Distance from p to a polyline.
 Real distance_to_polyline(const Vec2& p, const std::vector<Vec2>& points);
+// Whether the segment [a, b] has a point inside the box [lo, hi] (edges included).
+bool segment_meets_box(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& hi);
 // Even-odd point-in-polygon test.
 bool inside_polygon(const Vec2& p, const std::vector<Vec2>& polygon);
 

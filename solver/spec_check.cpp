@@ -212,7 +212,7 @@ class Checker {
     check_solver();
     check_surface_viscosity();
     bool domain_ok = check_domain();
-    bool walls_ok = check_walls();
+    bool walls_ok = check_walls(domain_ok);
     bool fluid_ok = check_fluid(domain_ok);
     bool count_ok = check_particle_count();
     bool structure_ok = check_structure(domain_ok);
@@ -406,7 +406,7 @@ class Checker {
            (p.array() <= spec_.domain.max.array() + slack).all();
   }
 
-  bool check_walls() {
+  bool check_walls(bool domain_ok) {
     bool ok = true;
     for (std::size_t w = 0; w < spec_.walls.size(); ++w) {
       const WallSpec& wall = spec_.walls[w];
@@ -426,8 +426,25 @@ class Checker {
             std::to_string(wall.layers));
         ok = false;
       }
+      if (ok && domain_ok && spec_.dr0 > 0.0 && !wall_reaches_domain(wall)) {
+        add(path + "/points", "a wall that reaches the domain " + box_text(spec_.domain) + " (m), within its layers' thickness",
+            "a polyline lying wholly outside it, " + point(wall.points.front()) + " … " + point(wall.points.back()));
+        ok = false;
+      }
     }
     return ok;
+  }
+
+  // A wall nowhere near the fluid is a slip of units or sign: it would be built, cost particles
+  // and hold nothing. Its layers may lie outside (the solver puts them there), so the domain
+  // is grown by their thickness.
+  bool wall_reaches_domain(const WallSpec& wall) const {
+    const int layers = wall.layers > 0 ? wall.layers : default_wall_layers(spec_);
+    const Vec2 grow = Vec2::Constant((layers + 1) * spec_.dr0);
+    const Vec2 lo = spec_.domain.min - grow, hi = spec_.domain.max + grow;
+    for (std::size_t k = 0; k + 1 < wall.points.size(); ++k)
+      if (segment_meets_box(wall.points[k], wall.points[k + 1], lo, hi)) return true;
+    return false;
   }
 
   bool check_fluid(bool domain_ok) {

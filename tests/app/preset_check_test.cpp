@@ -190,6 +190,18 @@ TEST(PresetCheck, FluidBlocksThatHoldNothingOrOverlapAreRefused) {
   EXPECT_EQ(with({{"box", {{"min", {0.2, 0}}, {"max", {0.3, 0.2}}}}}), "");
 }
 
+TEST(PresetCheck, AWallWhollyOutsideTheDomainIsRefused) {
+  const json tank = {{"points", {{0, 0.4}, {0, 0}, {0.6, 0}, {0.6, 0.4}}}};
+  // A bed written in centimetres: 100 times too far.
+  EXPECT_EQ(problems({{"walls", json::array({tank, {{"points", {{0, 30}, {60, 30}}}}})}}),
+            "cases/x.json: /walls/1/points: expected a wall that reaches the domain [-0.05, -0.05] to [0.65, 0.45] "
+            "(m), within its layers' thickness, found a polyline lying wholly outside it, [0, 30] … [60, 30]\n");
+  // Crossing the domain with no point inside it, and lying just outside its edge (where the solver
+  // puts wall layers), are walls that reach it.
+  EXPECT_EQ(problems({{"walls", json::array({tank, {{"points", {{-1, 0.42}, {2, 0.42}}}}})}}), "");
+  EXPECT_EQ(problems({{"walls", json::array({tank, {{"points", {{0.67, 0}, {0.67, 0.4}}}}})}}), "");
+}
+
 TEST(PresetCheck, AWallLaidOverAnotherIsRefusedButWallsMeetingAtACornerAreNot) {
   const json tank = {{"points", {{0, 0.4}, {0, 0}, {0.6, 0}, {0.6, 0.4}}}};
   EXPECT_EQ(problems({{"walls", json::array({tank, tank})}}),
