@@ -170,14 +170,19 @@ void Simulation::fill_snapshot(Snapshot& out) const {
   out.probes.clear();
 }
 
-std::string Simulation::save_state() const {
-  StateWriter w;
-  w.put_tag("SIMU");
+// The clock and the particles: the start of the saved state and all that the digest covers.
+void Simulation::put_clock_and_particles(StateWriter& w) const {
   w.put(state_.time);
   w.put(state_.step);
   w.put(state_.last_dt);
   w.put(state_.removed);
   state_.particles.save_state(w);
+}
+
+std::string Simulation::save_state() const {
+  StateWriter w;
+  w.put_tag("SIMU");
+  put_clock_and_particles(w);
   scheme_->save_state(w);
   w.put(paddle_ != nullptr);
   if (paddle_) {
@@ -195,11 +200,7 @@ std::string Simulation::save_state() const {
 
 std::uint64_t Simulation::state_digest() const {
   StateWriter w;
-  w.put(state_.time);
-  w.put(state_.step);
-  w.put(state_.last_dt);
-  w.put(state_.removed);
-  state_.particles.save_state(w);
+  put_clock_and_particles(w);
   return fnv1a_64(w.bytes());
 }
 

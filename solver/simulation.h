@@ -90,6 +90,7 @@ class Simulation {
   // each step the damping zone relaxes the fluid velocity.
   void move_paddle();
   StepReport step_stages();  // step() without its own timing
+  void put_clock_and_particles(StateWriter& w) const;
   std::unique_ptr<PistonPaddle> paddle_;
   std::vector<Vec2> paddle_rest_;  // rest position by particle id (paddle particles only)
   PaddleMotion paddle_now_;
