@@ -12,12 +12,9 @@ constexpr std::uint32_t kByteOrderMark = 0x01020304;
 }  // namespace
 
 std::uint64_t fnv1a_64(std::string_view bytes) {
-  std::uint64_t h = 14695981039346656037ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
+  Fnv1a64 h;
+  h.add(bytes.data(), bytes.size());
+  return h.value;
 }
 
 std::string encode_restart(std::uint64_t case_hash, std::string_view solver_state, std::string_view app_state) {

@@ -199,9 +199,9 @@ std::string Simulation::save_state() const {
 }
 
 std::uint64_t Simulation::state_digest() const {
-  StateWriter w;
+  StateWriter w = StateWriter::digest_only();
   put_clock_and_particles(w);
-  return fnv1a_64(w.bytes());
+  return w.digest();
 }
 
 void Simulation::restore_state(std::string_view bytes) {

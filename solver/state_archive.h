@@ -28,8 +28,28 @@ inline constexpr bool kStoredAsBytes =
     std::is_trivially_copyable_v<T> || std::is_same_v<T, Vec2>;  // Vec2: two packed doubles
 static_assert(sizeof(Vec2) == 2 * sizeof(Real));
 
+/// FNV-1a, 64 bits, fed in pieces: the same value as hashing the pieces joined.
+struct Fnv1a64 {
+  std::uint64_t value = 14695981039346656037ull;
+  void add(const void* p, std::size_t n) {
+    const auto* c = static_cast<const unsigned char*>(p);
+    for (std::size_t k = 0; k < n; ++k) {
+      value ^= c[k];
+      value *= 1099511628211ull;
+    }
+  }
+};
+
 class StateWriter {
  public:
+  /// Digest only: the writer keeps no bytes, only the FNV-1a of what it was given, so that a
+  /// state's digest costs no copy of the state (summary.json's state_fnv1a64 at 200k particles
+  /// would otherwise hold ≈ 50 MB more at the run's end).
+  static StateWriter digest_only() {
+    StateWriter w;
+    w.digest_only_ = true;
+    return w;
+  }
   template <class T>
   void put(const T& value) {
     static_assert(kStoredAsBytes<T>);
@@ -48,10 +68,17 @@ class StateWriter {
   /// Opens a section: `tag` is four characters naming what follows.
   void put_tag(const char (&tag)[5]) { append(tag, 4); }
   const std::string& bytes() const { return bytes_; }
+  /// FNV-1a of everything written (digest_only writers).
+  std::uint64_t digest() const { return digest_.value; }
 
  private:
-  void append(const void* p, std::size_t n) { bytes_.append(static_cast<const char*>(p), n); }
+  void append(const void* p, std::size_t n) {
+    if (digest_only_) digest_.add(p, n);
+    else bytes_.append(static_cast<const char*>(p), n);
+  }
   std::string bytes_;
+  Fnv1a64 digest_;
+  bool digest_only_ = false;
 };
 
 class StateReader {

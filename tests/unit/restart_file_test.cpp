@@ -103,3 +103,18 @@ TEST(RestartFile, StateOfAnotherCaseIsRefused) {
     EXPECT_THROW(again.restore_state(saved.substr(0, cut)), RestartError) << cut;
   }
 }
+
+TEST(RestartFile, DigestOnlyWriterHashesWhatAWriterWouldHold) {
+  // summary.json's state_fnv1a64 is hashed as it is written; it must be the FNV-1a of the bytes
+  // a byte-keeping writer holds, so that digests of earlier runs still compare.
+  StateWriter bytes, digest = StateWriter::digest_only();
+  for (StateWriter* w : {&bytes, &digest}) {
+    w->put_tag("TEST");
+    w->put(3.25);
+    w->put_vector(std::vector<Vec2>{Vec2(1, 2), Vec2(-3, 4.5)});
+    w->put_string("abc");
+  }
+  EXPECT_TRUE(digest.bytes().empty());
+  EXPECT_EQ(digest.digest(), fnv1a_64(bytes.bytes()));
+  EXPECT_EQ(fnv1a_64("a"), 0xaf63dc4c8601ec8cull);  // the published FNV-1a 64 test vector
+}
