@@ -71,6 +71,7 @@ ReflectionReport separate_incident_reflected(const std::vector<GaugeRecord>& gau
     const Complex zr = (3.0 * r2 - std::conj(s12) * r1) / det;
     m0_i += 0.5 * std::norm(zi);
     m0_r += 0.5 * std::norm(zr);
+    report.bins.push_back({f, 0.5 * std::norm(zi) * length, 0.5 * std::norm(zr) * length});
     if (std::norm(zi) > best) {
       best = std::norm(zi);
       report.peak_period = 1.0 / f;
@@ -86,6 +87,34 @@ ReflectionReport separate_incident_reflected(const std::vector<GaugeRecord>& gau
   report.reflection_coefficient = m0_i > 0.0 ? std::sqrt(m0_r / m0_i) : 0.0;
   report.window_start = t0;
   report.window_end = t1;
+  // Moments of the incident spectrum: m_n = Σ f^n S Δf (Δf cancels in the ratios).
+  double m_minus1 = 0.0, m2 = 0.0, s0 = 0.0;
+  for (const SeparatedBin& b : report.bins) {
+    s0 += b.incident;
+    m_minus1 += b.incident / b.frequency;
+    m2 += b.incident * b.frequency * b.frequency;
+  }
+  if (s0 > 0.0) {
+    report.incident_tm10 = m_minus1 / s0;
+    report.incident_tm02 = m2 > 0.0 ? std::sqrt(s0 / m2) : 0.0;
+  }
+  // A raw periodogram's peak jumps between bins for an irregular sea (each bin has two degrees of
+  // freedom); the triangular weights keep a single line's peak on its own bin.
+  const int n = static_cast<int>(report.bins.size());
+  double best_smooth = -1.0;
+  for (int i = 0; i < n; ++i) {
+    double sum = 0.0, weight = 0.0;
+    for (int j = -2; j <= 2; ++j) {
+      if (i + j < 0 || i + j >= n) continue;
+      const double w = 3.0 - std::abs(j);
+      sum += w * report.bins[static_cast<std::size_t>(i + j)].incident;
+      weight += w;
+    }
+    if (sum / weight > best_smooth) {
+      best_smooth = sum / weight;
+      report.incident_tp = 1.0 / report.bins[static_cast<std::size_t>(i)].frequency;
+    }
+  }
   return report;
 }
 

@@ -15,6 +15,14 @@ struct GaugeRecord {
   std::vector<double> eta;  // m
 };
 
+/// One frequency bin of the separation: the variance densities of the incident and reflected
+/// waves (m²/Hz), |Z|²/2 over the bin width 1/(t1 − t0).
+struct SeparatedBin {
+  double frequency = 0.0;  // Hz
+  double incident = 0.0;   // m²/Hz
+  double reflected = 0.0;  // m²/Hz
+};
+
 struct ReflectionReport {
   bool ok = false;
   double incident_hm0 = 0.0;     // m, 4 √m0 of the incident spectrum
@@ -22,7 +30,12 @@ struct ReflectionReport {
   double incident_height = 0.0;  // m, height of the regular wave with the incident energy, 2 √(2 m0)
   double reflected_height = 0.0;
   double reflection_coefficient = 0.0;          // √(m0_R / m0_I)
-  double peak_period = 0.0;                     // s, of the incident spectrum
+  double peak_period = 0.0;                     // s, of the incident spectrum (largest raw bin)
+  // Spectral periods of the incident waves over the bins used (EurOtop 2018 §4.2 names):
+  double incident_tp = 0.0;    // s, peak of the spectrum smoothed over five bins (weights 1 2 3 2 1)
+  double incident_tm10 = 0.0;  // s, T_m-1,0 = m_-1 / m0, the period overtopping formulas use
+  double incident_tm02 = 0.0;  // s, T_m02 = √(m0/m2), the mean zero-crossing period (Rice 1944)
+  std::vector<SeparatedBin> bins;               // the bins used, ascending in frequency
   double window_start = 0.0, window_end = 0.0;  // s
   int frequencies = 0;                        // bins used
 };

@@ -46,6 +46,9 @@ inline constexpr std::array kWaveTypeNames{
     EnumName<WaveType>{WaveType::None, "none"}, EnumName<WaveType>{WaveType::Regular, "regular"},
     EnumName<WaveType>{WaveType::Solitary, "solitary"}, EnumName<WaveType>{WaveType::Jonswap, "jonswap"},
     EnumName<WaveType>{WaveType::File, "file"}};
+inline constexpr std::array kWaveSynthesisNames{
+    EnumName<WaveSynthesis>{WaveSynthesis::Deterministic, "deterministic"},
+    EnumName<WaveSynthesis>{WaveSynthesis::RandomAmplitude, "random_amplitude"}};
 inline constexpr std::array kProbeTypeNames{
     EnumName<ProbeType>{ProbeType::SurgeFront, "surge_front"}, EnumName<ProbeType>{ProbeType::Pressure, "pressure"},
     EnumName<ProbeType>{ProbeType::WaveGauge, "wave_gauge"},

@@ -44,7 +44,7 @@ PistonPaddle::PistonPaddle(const WaveSpec& spec, Real g) : spec_(spec), g_(g) {
     case WaveType::Jonswap: {
       period_ = spec.period;
       components_ = jonswap_components(spec.height, spec.period, spec.gamma, spec.components,
-                                       spec.f_min_over_fp, spec.f_max_over_fp, spec.seed);
+                                       spec.f_min_over_fp, spec.f_max_over_fp, spec.seed, spec.synthesis);
       for (const WaveComponent& c : components_) {
         const Real k = coastal::wave_number(2.0 * kPi * c.frequency, d, g);
         component_k_.push_back(k);

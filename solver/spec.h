@@ -124,6 +124,11 @@ struct ProbeSpec {
 // face rests at x = paddle_x, from the bed (still level − depth) to paddle_top; the fluid lies on
 // its +x side. The bed under its whole travel is laid by the case builder.
 enum class WaveType { None, Regular, Solitary, Jonswap, File };
+// How a JONSWAP sea is synthesised: deterministic amplitudes √(2 S Δf) (the record's Hm0 is the
+// target exactly, but wave groups are under-represented in short records) or random amplitudes,
+// Rayleigh distributed with E[a²] = 2 S Δf (Tucker, Challenor & Carter 1984), so that the sea's
+// statistics vary from seed to seed as a real one does and an ensemble of seeds covers them.
+enum class WaveSynthesis { Deterministic, RandomAmplitude };
 
 struct WaveSpec {
   WaveType type = WaveType::None;
@@ -137,9 +142,10 @@ struct WaveSpec {
   Real paddle_top = 0.0; // m, top of the paddle; 0: the domain's top
   int paddle_layers = 0; // 0: as walls, enough to fill the kernel support
   Real start_time = 0.0; // s, the paddle rests until then
-  // JONSWAP, first order: random phases from `seed`, deterministic amplitudes √(2 S Δf).
+  // JONSWAP, first order: random phases from `seed`, amplitudes as `synthesis` says.
   Real gamma = 3.3;
   std::uint64_t seed = 1;
+  WaveSynthesis synthesis = WaveSynthesis::Deterministic;
   int components = 100;
   Real f_min_over_fp = 0.5, f_max_over_fp = 3.0;
   // Paddle displacement from a time series (app/ reads the file): times ascending (s),

@@ -14,7 +14,8 @@ Real jonswap_shape(Real f, Real fp, Real gamma) {
 }
 
 std::vector<WaveComponent> jonswap_components(Real hm0, Real tp, Real gamma, int components,
-                                              Real f_min_over_fp, Real f_max_over_fp, std::uint64_t seed) {
+                                              Real f_min_over_fp, Real f_max_over_fp, std::uint64_t seed,
+                                              WaveSynthesis synthesis) {
   std::vector<WaveComponent> out;
   if (!(hm0 > 0.0 && tp > 0.0 && components > 0 && f_max_over_fp > f_min_over_fp)) return out;
   const Real fp = 1.0 / tp;
@@ -30,7 +31,12 @@ std::vector<WaveComponent> jonswap_components(Real hm0, Real tp, Real gamma, int
     c.amplitude = std::sqrt(2.0 * jonswap_shape(c.frequency, fp, gamma) * df);
     // 53 random bits to [0, 1): the same on every platform, unlike uniform_real_distribution.
     c.phase = 2.0 * kPi * static_cast<Real>(rng() >> 11) * 0x1.0p-53;
+    // The scale below comes from the expected amplitudes, so a random record keeps its own Hm0.
     m0 += 0.5 * c.amplitude * c.amplitude;
+    if (synthesis == WaveSynthesis::RandomAmplitude) {
+      const Real u = (static_cast<Real>(rng() >> 11) + 0.5) * 0x1.0p-53;  // (0, 1): −ln u is finite
+      c.amplitude *= std::sqrt(-std::log(u));
+    }
     out.push_back(c);
   }
   const Real scale = m0 > 0.0 ? hm0 / (4.0 * std::sqrt(m0)) : 0.0;

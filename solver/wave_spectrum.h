@@ -1,9 +1,10 @@
 #pragma once
 // JONSWAP spectrum and its first-order synthesis into wave components (seeded random phases,
-// deterministic amplitudes), plus the spectral estimate of Hm0 and Tp from a gauge record.
+// deterministic or random amplitudes), plus the spectral estimate of Hm0 and Tp from a gauge record.
 #include <cstdint>
 #include <vector>
 
+#include "spec.h"
 #include "types.h"
 
 namespace overtop::solver {
@@ -20,11 +21,16 @@ struct WaveComponent {
 Real jonswap_shape(Real f, Real fp, Real gamma);
 
 /// Components on the frequencies n·Δf, Δf = fp/K (K = round(components / (f_max − f_min)·fp)),
-/// between f_min and f_max; amplitudes √(2 S Δf) scaled so that 4 √m0 = hm0 exactly; phases
-/// uniform in [0, 2π) from a 64-bit Mersenne Twister seeded with `seed` (bits taken directly, so
-/// the phases are the same with every standard library). The signal repeats after 1/Δf.
+/// between f_min and f_max; phases uniform in [0, 2π) from a 64-bit Mersenne Twister seeded with
+/// `seed` (bits taken directly, so the phases are the same with every standard library). The
+/// signal repeats after 1/Δf. Deterministic: amplitudes √(2 S Δf) scaled so that 4 √m0 = hm0
+/// exactly. Random amplitude (Tucker, Challenor & Carter 1984): each of those amplitudes times
+/// √E, E exponential with mean 1 from the same generator (drawn after the component's phase), so
+/// a is Rayleigh with E[a²] = 2 S Δf and the *expected* 4 √m0 is hm0 (a record's own Hm0 varies
+/// with the seed). The deterministic synthesis draws no amplitudes, so its phases are unchanged.
 std::vector<WaveComponent> jonswap_components(Real hm0, Real tp, Real gamma, int components,
-                                              Real f_min_over_fp, Real f_max_over_fp, std::uint64_t seed);
+                                              Real f_min_over_fp, Real f_max_over_fp, std::uint64_t seed,
+                                              WaveSynthesis synthesis = WaveSynthesis::Deterministic);
 
 /// Spectral wave height and peak period of a record.
 struct SpectralEstimate {

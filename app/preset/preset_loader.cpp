@@ -301,7 +301,7 @@ void read_waves(JsonObject root, const std::filesystem::path& preset_dir, solver
   if (w.type == WaveType::None) {
     for (const char* key : {"height", "period", "depth", "ramp_time", "absorption", "absorption_drift_time",
                             "paddle_x", "paddle_top", "paddle_layers", "start_time", "gamma", "seed",
-                            "components", "frequency_range", "file"})
+                            "components", "frequency_range", "synthesis", "file"})
       obj.forbid(key, "no wavemaker without a \"type\"");
   } else {
     const bool spectral = w.type == WaveType::Jonswap;
@@ -336,12 +336,13 @@ void read_waves(JsonObject root, const std::filesystem::path& preset_dir, solver
       const int seed = obj.integer("seed", static_cast<int>(w.seed));
       need(obj, "seed", seed >= 0, "an integer >= 0", seed);
       w.seed = static_cast<std::uint64_t>(std::max(seed, 0));
+      w.synthesis = obj.choice("synthesis", w.synthesis, solver::kWaveSynthesisNames);
       w.components = obj.integer("components", w.components);
       Point range = obj.point("frequency_range", {w.f_min_over_fp, w.f_max_over_fp});
       w.f_min_over_fp = range[0];
       w.f_max_over_fp = range[1];
     } else {
-      for (const char* key : {"gamma", "seed", "components", "frequency_range"})
+      for (const char* key : {"gamma", "seed", "components", "frequency_range", "synthesis"})
         obj.forbid(key, "only \"jonswap\" waves take it");
     }
     if (w.type == WaveType::File) {

@@ -56,3 +56,34 @@ TEST(WaveReflection, IrregularSea) {
   EXPECT_NEAR(r.incident_hm0, 0.04, 0.02 * 0.04);
   EXPECT_NEAR(r.reflection_coefficient, 0.3, 0.02);
 }
+
+// The incident spectrum's periods (issue 25's toe conditions) against the same moments of the
+// synthesised components: a record one repeat period long puts every component on its own bin,
+// so T_m-1,0 and T_m02 agree to the 2 % the separation's Hm0 does above (tolerance set before the
+// run: the same bound as that test's), the smoothed peak Tp is the target Tp within one bin
+// (deterministic amplitudes, so the record's peak is the spectrum's), and the bins' densities
+// add up to the incident m0.
+TEST(WaveReflection, IncidentSpectrumPeriods) {
+  const Real tp = 1.5;
+  const auto comps = jonswap_components(0.04, tp, 3.3, 50, 0.5, 3.0, 3);
+  const Real df = comps[1].frequency - comps[0].frequency;
+  const Real repeat = 1.0 / df;
+  const auto gauges = records(comps, 0.3, repeat + 2.0);
+  const ReflectionReport r =
+      separate_incident_reflected(gauges, kDepth, kG, 1.0, 1.0 + repeat, 0.5 / tp, 3.0 / tp);
+  ASSERT_TRUE(r.ok);
+  Real m0 = 0.0, m_1 = 0.0, m2 = 0.0;
+  for (const auto& c : comps) {
+    const Real s = 0.5 * c.amplitude * c.amplitude;
+    m0 += s;
+    m_1 += s / c.frequency;
+    m2 += s * c.frequency * c.frequency;
+  }
+  EXPECT_NEAR(r.incident_tm10, m_1 / m0, 0.02 * m_1 / m0);
+  EXPECT_NEAR(r.incident_tm02, std::sqrt(m0 / m2), 0.02 * std::sqrt(m0 / m2));
+  EXPECT_NEAR(1.0 / r.incident_tp, 1.0 / tp, 1.01 * df);
+  ASSERT_FALSE(r.bins.empty());
+  Real sum = 0.0;
+  for (const SeparatedBin& b : r.bins) sum += b.incident * df;
+  EXPECT_NEAR(4.0 * std::sqrt(sum), r.incident_hm0, 1e-9);
+}

@@ -1,0 +1,46 @@
+#pragma once
+// Individual overtopping events from a gate's cumulative volume series, and the statistics the
+// overtopping literature gives for a test (EurOtop 2018 §1.3, §5.5): the number of overtopping
+// waves N_ow, P_ov = N_ow / N_w, the largest volume V_max and the sampling uncertainty of the mean
+// discharge. Works the same for regular and irregular waves; the caller says how many waves N_w
+// the window held.
+#include <vector>
+
+namespace overtop::coastal {
+
+/// One overtopping event: the net volume (m³ per m) that crossed the gate between its first rise
+/// and the moment it stopped rising for the gap time.
+struct OvertoppingEvent {
+  double start = 0.0, end = 0.0;  // s
+  double volume = 0.0;            // m³/m
+};
+
+/// The events in [window_start, window_end] of a cumulative volume series V(t) (t ascending). An
+/// event opens when V has risen more than `min_volume` above the level it rests at (noise of a
+/// few particles crossing back and forth stays below it), and closes once V has not risen past its
+/// event maximum by more than min_volume / 4 for `min_gap` seconds; its volume is V at the close
+/// minus the resting level (so water that flows back is not counted). An event open at the window's
+/// end closes there. The volumes of all events plus the sub-threshold creep add up to the series'
+/// rise over the window.
+std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, const std::vector<double>& volume,
+                                                 double window_start, double window_end, double min_volume,
+                                                 double min_gap);
+
+struct OvertoppingStatistics {
+  int waves = 0;              // N_w, as given
+  int overtopping_waves = 0;  // N_ow, the number of events
+  double probability = 0.0;   // P_ov = N_ow / N_w (0 when N_w = 0)
+  double max_volume = 0.0;    // V_max, m³/m (0 with no event)
+  double event_volume = 0.0;  // Σ V_i, m³/m
+  /// Standard error of q = ΣV / t over the window when the N_w waves are independent draws, each
+  /// overtopping with its event's volume or with 0: the per-wave mean ΣV/N_w has the sample
+  /// variance (ΣV²/N_w − (ΣV/N_w)²)/N_w, so SE(q) = sqrt(ΣV² − (ΣV)²/N_w) / t (m³/s per m).
+  /// N_w is taken as at least N_ow. Wave groups correlate successive waves, so this is a lower bound.
+  double q_standard_error = 0.0;
+};
+
+/// The statistics of `events` over a window of `window_length` seconds holding `waves` waves.
+OvertoppingStatistics overtopping_statistics(const std::vector<OvertoppingEvent>& events, int waves,
+                                             double window_length);
+
+}  // namespace overtop::coastal

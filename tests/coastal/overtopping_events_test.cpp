@@ -1,0 +1,96 @@
+// Individual overtopping events from a cumulative gate series and their statistics
+// (coastal/overtopping_events.h), on hand-made series whose answers are known.
+#include "coastal/overtopping_events.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace overtop::coastal {
+namespace {
+
+// A series sampled every 0.04 s: each (start, duration, volume) a smooth rise of V.
+struct Rise {
+  double start, duration, volume;
+};
+void series(const std::vector<Rise>& rises, double end, std::vector<double>& t, std::vector<double>& v,
+            double noise = 0.0) {
+  t.clear();
+  v.clear();
+  for (int i = 0; i * 0.04 <= end + 1e-12; ++i) {
+    const double s = i * 0.04;
+    double total = 0.0;
+    for (const Rise& r : rises) {
+      const double x = std::clamp((s - r.start) / r.duration, 0.0, 1.0);
+      total += r.volume * 0.5 * (1.0 - std::cos(M_PI * x));
+    }
+    t.push_back(s);
+    v.push_back(total + noise * ((i % 2) ? 1.0 : -1.0));
+  }
+}
+
+// Tolerances, set before the results were seen: the event volumes are differences of the
+// series at samples where it is flat, so they agree to rounding (1e-12 relative) without noise,
+// and to twice the noise amplitude with it.
+TEST(OvertoppingEvents, SeparateRisesAreSeparateEventsWithTheirVolumes) {
+  std::vector<double> t, v;
+  series({{1.0, 0.3, 2e-3}, {2.5, 0.4, 5e-4}, {4.0, 0.2, 1e-3}}, 6.0, t, v);
+  const auto events = overtopping_events(t, v, 0.5, 6.0, 1e-5, 0.3);
+  ASSERT_EQ(events.size(), 3u);
+  EXPECT_NEAR(events[0].volume, 2e-3, 1e-12 * 2e-3);
+  EXPECT_NEAR(events[1].volume, 5e-4, 1e-12 * 5e-4);
+  EXPECT_NEAR(events[2].volume, 1e-3, 1e-12 * 1e-3);
+  EXPECT_NEAR(events[0].start, 1.0, 0.041);
+  EXPECT_GT(events[0].end, 1.3);
+  EXPECT_LT(events[0].end, 1.7);
+
+  // Waves 0.1 s apart with no pause are one event; a window that starts after a rise leaves it out.
+  series({{1.0, 0.3, 1e-3}, {1.3, 0.3, 1e-3}}, 3.0, t, v);
+  EXPECT_EQ(overtopping_events(t, v, 0.0, 3.0, 1e-5, 0.3).size(), 1u);
+  EXPECT_TRUE(overtopping_events(t, v, 2.0, 3.0, 1e-5, 0.3).empty());
+}
+
+TEST(OvertoppingEvents, NoiseBelowTheThresholdIsNoEventAndBackflowIsNotCounted) {
+  std::vector<double> t, v;
+  series({{1.0, 0.3, 2e-3}}, 3.0, t, v, 2e-6);  // a particle or so jittering about the gate
+  const auto events = overtopping_events(t, v, 0.0, 3.0, 1e-5, 0.3);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NEAR(events[0].volume, 2e-3, 4e-6);
+  // Water flowing back after the rise lowers the event's net volume.
+  series({{1.0, 0.3, 2e-3}, {1.4, 0.1, -5e-4}}, 3.0, t, v);
+  const auto back = overtopping_events(t, v, 0.0, 3.0, 1e-5, 0.3);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_NEAR(back[0].volume, 1.5e-3, 1e-12);
+  // An event still rising at the window's end is closed there.
+  series({{2.8, 0.4, 1e-3}}, 3.0, t, v);
+  const auto cut = overtopping_events(t, v, 0.0, 3.0, 1e-5, 0.3);
+  ASSERT_EQ(cut.size(), 1u);
+  EXPECT_NEAR(cut[0].end, 3.0, 0.041);
+}
+
+TEST(OvertoppingEvents, StatisticsAndTheSamplingErrorOfTheMeanDischarge) {
+  const std::vector<OvertoppingEvent> events = {{1, 2, 1e-3}, {5, 6, 3e-3}, {9, 10, 2e-3}};
+  const OvertoppingStatistics s = overtopping_statistics(events, 10, 20.0);
+  EXPECT_EQ(s.waves, 10);
+  EXPECT_EQ(s.overtopping_waves, 3);
+  EXPECT_DOUBLE_EQ(s.probability, 0.3);
+  EXPECT_DOUBLE_EQ(s.max_volume, 3e-3);
+  EXPECT_NEAR(s.event_volume, 6e-3, 1e-15);
+  // Ten waves with volumes {1, 3, 2, 0 × 7}·1e-3: per-wave mean 6e-4, population variance
+  // (14e-6/10 − 36e-8) = 1.04e-6, standard error of the mean sqrt(1.04e-6/10); q = 10·mean/20 s.
+  const double se_mean = std::sqrt((14e-6 / 10.0 - 0.36e-6) / 10.0);
+  EXPECT_NEAR(s.q_standard_error, 10.0 * se_mean / 20.0, 1e-12 * s.q_standard_error);
+  // No overtopping: zeros, never NaN.
+  const OvertoppingStatistics none = overtopping_statistics({}, 40, 60.0);
+  EXPECT_EQ(none.overtopping_waves, 0);
+  EXPECT_EQ(none.probability, 0.0);
+  EXPECT_EQ(none.max_volume, 0.0);
+  EXPECT_EQ(none.q_standard_error, 0.0);
+  const OvertoppingStatistics empty = overtopping_statistics({}, 0, 0.0);
+  EXPECT_EQ(empty.probability, 0.0);
+  EXPECT_FALSE(std::isnan(empty.q_standard_error));
+}
+
+}  // namespace
+}  // namespace overtop::coastal
