@@ -7,12 +7,47 @@
 
 #include "coastal/overtopping_rate.h"
 #include "coastal/weggel.h"
+#include "solver/wave_spectrum.h"
 
 namespace overtop::app {
 namespace {
 
 // A JSON number, or null for what is not finite (an empty window gives 0/0 ratios).
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::string number(double v) { return fmt::format("{:.4g}", v); }
+
+void append_events_markdown(std::ostringstream& s, const OvertoppingReport& r) {
+  s << "### Toe conditions, waves and events\n\n| quantity | value |\n|---|---|\n";
+  if (r.incident_hm0 > 0.0)
+    s << "| incident Hm0 | " << number(r.incident_hm0) << " m (Mansard & Funke, in " << number(r.separation_depth)
+      << " m of water) |\n"
+      << "| incident Tp | " << number(r.incident_tp) << " s (peak of the spectrum smoothed over five bins) |\n"
+      << "| incident T_m-1,0 | " << number(r.incident_tm10) << " s |\n";
+  else
+    s << "| incident spectrum | not measured (no Mansard & Funke gauges, or the separation failed) |\n";
+  if (r.toe_mean_level) s << "| mean level at the toe | " << number(*r.toe_mean_level) << " m |\n";
+  if (r.paddle_mean_position) s << "| paddle's mean position | " << number(*r.paddle_mean_position) << " m |\n";
+  s << "| waves N_w | " << r.waves << " (T_m = " << number(r.mean_wave_period) << " s: " << r.waves_source << ") |\n"
+    << "| mean q ± 1 standard error | " << number(r.mean_q) << " ± " << number(r.q_standard_error) << " m³/s per m |\n"
+    << "| overtopping waves N_ow | " << r.statistics.overtopping_waves << " |\n"
+    << "| P_ov = N_ow/N_w | " << number(r.statistics.probability) << " |\n"
+    << "| V_max | " << number(r.statistics.max_volume) << " m³/m |\n"
+    << "| Σ event volumes | " << number(r.statistics.event_volume) << " m³/m (the gate's rise over the window: "
+    << number(r.mean_q * (r.window_end - r.window_start)) << " m³/m) |\n";
+  if (r.eurotop_volumes.ok)
+    s << "| EurOtop P_ov, N_ow | " << number(r.eurotop_volumes.probability) << ", "
+      << number(r.eurotop_volumes.probability * r.waves) << " |\n"
+      << "| EurOtop Weibull a, b | " << number(r.eurotop_volumes.a) << " m³/m, " << number(r.eurotop_volumes.b) << " |\n"
+      << "| EurOtop V_max | " << number(r.eurotop_volumes.max_volume(r.eurotop_volumes.probability * r.waves))
+      << " m³/m |\n";
+  else
+    s << "| EurOtop volume distribution | " << r.eurotop_volumes.note << " |\n";
+  s << "\n";
+  if (r.waves > 0 && r.statistics.overtopping_waves == 0)
+    s << "**No overtopping in " << r.waves << " waves.**\n\n";
+  for (const std::string& c : r.charts) s << "![" << c << "](" << c << ")\n\n";
+}
 
 }  // namespace
 
@@ -123,6 +158,43 @@ nlohmann::json overtopping_json(const OvertoppingReport& r) {
                  {"dimensionless_q", r.weggel_q && r.wave_height > 0.0
                                          ? finite_or_null(*r.weggel_q / std::sqrt(r.g * std::pow(r.wave_height, 3)))
                                          : nlohmann::json(nullptr)}};
+  if (r.irregular) {
+    j["conventions"] = "irregular waves: Hm0 and T_m-1,0 of the incident spectrum";
+    j["eurotop"]["q_energy_equivalent_hm0_m3_per_s_per_m"] = nullptr;  // a regular-wave convention
+  }
+  // Issue 25: toe conditions, wave count, sampling uncertainty, events and their distribution.
+  j["wave_type"] = r.irregular ? "jonswap" : "regular";
+  j["incident_hm0_m"] = r.incident_hm0 > 0.0 ? nlohmann::json(r.incident_hm0) : nlohmann::json(nullptr);
+  j["incident_tp_s"] = r.incident_tp > 0.0 ? nlohmann::json(r.incident_tp) : nlohmann::json(nullptr);
+  j["incident_tm10_s"] = r.incident_tm10 > 0.0 ? nlohmann::json(r.incident_tm10) : nlohmann::json(nullptr);
+  j["mean_wave_period_s"] = r.mean_wave_period;
+  j["waves_source"] = r.waves_source;
+  j["mean_q_standard_error_m3_per_s_per_m"] = r.q_standard_error;
+  j["overtopping_waves"] = r.statistics.overtopping_waves;
+  j["overtopping_probability"] = r.statistics.probability;
+  j["max_volume_m3_per_m"] = r.statistics.max_volume;
+  j["event_volume_m3_per_m"] = r.statistics.event_volume;
+  nlohmann::json volumes = nlohmann::json::array();
+  for (const coastal::OvertoppingEvent& e : r.events) volumes.push_back(e.volume);
+  j["event_volumes_m3_per_m"] = volumes;
+  j["event_detection"] = {{"min_volume_m3_per_m", r.event_min_volume}, {"min_gap_s", r.event_min_gap}};
+  const auto distribution = [](const coastal::OvertoppingVolumeDistribution& d, double n_ow) {
+    nlohmann::json v;
+    v["ok"] = d.ok;
+    v["overtopping_probability"] = d.ok ? nlohmann::json(d.probability) : nlohmann::json(nullptr);
+    v["weibull_a_m3_per_m"] = d.ok ? nlohmann::json(d.a) : nlohmann::json(nullptr);
+    v["weibull_b"] = d.ok ? nlohmann::json(d.b) : nlohmann::json(nullptr);
+    v["max_volume_m3_per_m"] = d.ok ? finite_or_null(d.max_volume(n_ow)) : nlohmann::json(nullptr);
+    v["note"] = d.note;
+    return v;
+  };
+  j["eurotop_volumes"] = distribution(r.eurotop_volumes, r.eurotop_volumes.probability * r.waves);
+  j["eurotop_volumes"]["overtopping_waves"] = r.eurotop_volumes.ok ? nlohmann::json(r.eurotop_volumes.probability * r.waves)
+                                                                  : nlohmann::json(nullptr);
+  j["measured_weibull"] = distribution(r.measured_weibull, r.statistics.overtopping_waves);
+  if (r.toe_mean_level) j["toe_mean_level_m"] = *r.toe_mean_level;
+  if (r.paddle_mean_position) j["paddle_mean_position_m"] = *r.paddle_mean_position;
+  j["charts"] = r.charts;
   return j;
 }
 
@@ -163,15 +235,33 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
     else if (r.eurotop.q > 0.0)
       s << "Measured q over EurOtop's mean: " << fmt::format("{:.3g}", r.mean_q / r.eurotop.q) << ".\n\n";
     s << "Steady window: " << r.window_rule << ".\n\n";
+    append_events_markdown(s, r);
   }
-  s << "## Conventions\n\n"
-    << "- EurOtop's formulas are written for irregular waves (spectral Hm0 and T_m-1,0 at the toe). These runs "
-       "have regular waves, so **Hm0 = H** (the regular wave height) and **T_m-1,0 = T** (its period). For a "
-       "sine wave the energy-equivalent spectral height is 4·sqrt(m0) = √2·H; the table gives that value too, "
-       "to show how much the choice matters. Either way the comparison is an order-of-magnitude check.\n"
-    << "- H is the incident height from the Mansard & Funke (1980) separation when the run has three gauges for "
-       "it, otherwise the preset's target height at the paddle; no shoaling correction is made between there "
-       "and the toe.\n"
+  const bool irregular = !reports.empty() && reports.front().irregular;
+  s << "## Conventions\n\n";
+  if (irregular)
+    s << "- Irregular (JONSWAP) waves: EurOtop's formulas take the spectral **Hm0 = 4·sqrt(m0)** and "
+         "**T_m-1,0 = m-1/m0** of the incident spectrum, from the Mansard & Funke (1980) separation at the "
+         "preset's three gauges when it has them, else the preset's target spectrum; no shoaling correction is "
+         "made between the gauges and the toe, so place them in the toe's depth. The number of waves N_w is "
+         "the window over the mean zero-crossing period T_m02 = sqrt(m0/m2) of the same spectrum.\n";
+  else
+    s << "- EurOtop's formulas are written for irregular waves (spectral Hm0 and T_m-1,0 at the toe). These runs "
+         "have regular waves, so **Hm0 = H** (the regular wave height) and **T_m-1,0 = T** (its period). For a "
+         "sine wave the energy-equivalent spectral height is 4·sqrt(m0) = √2·H; the table gives that value too, "
+         "to show how much the choice matters. Either way the comparison is an order-of-magnitude check.\n"
+      << "- H is the incident height from the Mansard & Funke (1980) separation when the run has three gauges for "
+         "it, otherwise the preset's target height at the paddle; no shoaling correction is made between there "
+         "and the toe.\n";
+  s << "- Individual events: an event opens when the gate's cumulative volume has risen more than two particle "
+       "areas (2·dr0², m³/m) above its resting level and closes when it has not risen for 0.2·T_m; its volume is "
+       "the net rise, so water that flows back is not counted. The standard error of q treats the N_w waves as "
+       "independent (each overtopping with its event's volume or not at all); wave groups correlate successive "
+       "waves, so the true sampling uncertainty is larger.\n"
+    << "- EurOtop's volume distribution (smooth slopes): P_ov = exp(−(sqrt(−ln 0.02)·Rc/Ru2%)²) with Ru2% from "
+       "eqs 5.1/5.2, Weibull shape b = 0.73 + 55 (q/(g Hm0 T_m-1,0))^0.8 and scale a = q T_m/(P_ov Γ(1 + 1/b)); "
+       "V_max = a (ln N_ow)^(1/b). Drawn at EurOtop's q and, with the measured q and P_ov, to compare the "
+       "shape alone.\n";
     << "- The ±1σ band moves a and b together by one standard deviation the way that raises (a + σa, b − σb) "
        "or lowers (a − σa, b + σb) q, as the reference CSV's design columns do.\n"
     << "- Smooth slopes: the smaller of eqs 5.10 and 5.11; vertical walls: 7.1 when h/Hm0 > 4, else 7.5 "
@@ -181,19 +271,42 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
   return s.str();
 }
 
+TargetSpectrum jonswap_target(const solver::WaveSpec& w) {
+  TargetSpectrum t;
+  const std::vector<solver::WaveComponent> comps =
+      solver::jonswap_components(w.height, w.period, w.gamma, w.components, w.f_min_over_fp, w.f_max_over_fp, w.seed);
+  double m0 = 0.0, m_1 = 0.0, m2 = 0.0;
+  for (const solver::WaveComponent& c : comps) {
+    const double v = 0.5 * c.amplitude * c.amplitude;
+    m0 += v;
+    m_1 += v / c.frequency;
+    m2 += v * c.frequency * c.frequency;
+  }
+  if (m0 > 0.0) {
+    t.hm0 = 4.0 * std::sqrt(m0);
+    t.tm10 = m_1 / m0;
+    t.tm02 = std::sqrt(m0 / m2);
+  }
+  return t;
+}
+
 std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& spec,
                                                        const std::vector<GateRecord>& gates,
                                                        const nlohmann::json& metrics, double end_time,
-                                                       const WeggelFormulaSpec& weggel) {
+                                                       const WeggelFormulaSpec& weggel,
+                                                       const coastal::ReflectionReport* reflection) {
   std::vector<OvertoppingReport> reports;
-  if (!spec.structure || spec.waves.type != solver::WaveType::Regular || !(spec.waves.period > 0.0)) return reports;
+  const bool irregular = spec.waves.type == solver::WaveType::Jonswap;
+  if (!spec.structure || !(spec.waves.type == solver::WaveType::Regular || irregular) || !(spec.waves.period > 0.0))
+    return reports;
   const solver::StructureSpec& st = *spec.structure;
   const double g = spec.gravity.norm();
-  const double period = spec.waves.period;
+  const double period = spec.waves.period;  // T, or Tp for JONSWAP
   const double ramp = spec.waves.start_time + (spec.waves.ramp_time < 0.0 ? 2.0 * period : spec.waves.ramp_time);
   const double travel = st.toe_x - spec.waves.paddle_x;
   const coastal::SteadyWindow window = coastal::steady_window(ramp, travel, period, spec.waves.depth, end_time, g);
   const std::string window_rule = steady_window_rule(window, ramp, travel);
+  const bool separated = reflection && reflection->ok && reflection->incident_hm0 > 0.0;
 
   ToeConditions toe;
   toe.wave_period = period;
@@ -213,6 +326,26 @@ std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& s
       toe.wave_height_source = "target height at the paddle: the Mansard & Funke separation failed";
     }
   }
+  // JONSWAP: the spectral Hm0 and T_m-1,0 of the incident waves (else of the target spectrum).
+  const TargetSpectrum target = irregular ? jonswap_target(spec.waves) : TargetSpectrum{};
+  double mean_period = period;
+  std::string waves_source = "whole periods T of the regular waves";
+  if (irregular) {
+    if (separated) {
+      toe.wave_height = reflection->incident_hm0;
+      toe.wave_period = reflection->incident_tm10;
+      toe.wave_height_source = "incident Hm0 and T_m-1,0 from Mansard & Funke (1980), gauges " +
+                               (metrics.contains("reflection") ? metrics["reflection"]["gauges"].dump() : std::string("[]"));
+      mean_period = reflection->incident_tm02;
+      waves_source = "window / T_m02 of the incident spectrum";
+    } else {
+      toe.wave_height = target.hm0;
+      toe.wave_period = target.tm10;
+      toe.wave_height_source = "the preset's target spectrum (Hm0, T_m-1,0): no Mansard & Funke separation";
+      mean_period = target.tm02;
+      waves_source = "window / T_m02 of the target spectrum";
+    }
+  }
 
   for (const solver::ProbeSpec& p : spec.probes) {
     if (p.type != solver::ProbeType::OvertoppingGate) continue;
@@ -226,7 +359,45 @@ std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& s
       m.volume_per_wave = rate.volume_per_wave;
       m.mean_q = rate.mean_discharge;
       m.waves = rate.waves;
-      reports.push_back(make_overtopping_report(p.name, m, window_rule, toe, weggel));
+      const double length = rate.window_end - rate.window_start;
+      if (irregular) {
+        // N_w counted from the spectrum's mean period, not from whole Tp (the window's quantum).
+        m.waves = mean_period > 0.0 ? static_cast<int>(std::lround(length / mean_period)) : 0;
+        m.volume_per_wave = m.waves > 0 ? m.mean_q * length / m.waves : 0.0;
+      }
+      OvertoppingReport r = make_overtopping_report(p.name, m, window_rule, toe, weggel);
+      r.irregular = irregular;
+      if (separated) {
+        r.incident_hm0 = reflection->incident_hm0;
+        r.incident_tp = reflection->incident_tp;
+        r.incident_tm10 = reflection->incident_tm10;
+        r.separation_depth = spec.reflection.depth > 0.0 ? spec.reflection.depth : spec.waves.depth;
+      }
+      if (irregular) r.eurotop_energy_equivalent = r.eurotop;  // the √2 H convention is for regular waves
+      r.mean_wave_period = mean_period;
+      r.waves_source = waves_source;
+      // Events: more than two particle areas is water over the crest, not a particle jittering at
+      // the gate; a pause of 0.2 T_m separates the overtopping of successive waves.
+      r.event_min_volume = 2.0 * spec.dr0 * spec.dr0;
+      r.event_min_gap = 0.2 * mean_period;
+      if (length > 0.0)
+        r.events = coastal::overtopping_events(g_rec.t, g_rec.volume, rate.window_start, rate.window_end,
+                                               r.event_min_volume, r.event_min_gap);
+      r.statistics = coastal::overtopping_statistics(r.events, r.waves, length);
+      r.q_standard_error = r.statistics.q_standard_error;
+      coastal::EurotopConditions c;
+      c.hm0 = toe.wave_height;
+      c.tm10 = toe.wave_period;
+      c.crest_freeboard = toe.crest_freeboard;
+      c.toe_depth = toe.toe_depth;
+      c.cot_alpha = toe.slope;
+      c.g = g;
+      r.eurotop_volumes = coastal::eurotop_volume_distribution(c, r.eurotop.q, mean_period);
+      const coastal::OvertoppingVolumeDistribution at_measured =
+          coastal::eurotop_volume_distribution(c, r.mean_q, mean_period);
+      r.measured_weibull = coastal::weibull_volumes(r.mean_q, mean_period, r.statistics.probability, at_measured.b);
+      if (r.measured_weibull.ok) r.measured_weibull.note = "EurOtop's b at the measured q; the measured P_ov";
+      reports.push_back(std::move(r));
     }
   }
   return reports;

@@ -1,10 +1,12 @@
 #pragma once
 // The overtopping report of one run: for an overtopping_gate probe, the volume per wave and
-// mean discharge q over a steady window of the regular-wave train, beside the empirical
-// formulas for the same conditions (EurOtop 2018, SPM/Weggel 1976). Written at the end of a run
-// as `overtopping.md` and the `overtopping` block of summary.json. The measured numbers come
-// from coastal::overtopping_rate; this file chooses the window, the wave height and the
-// formulas, and says which.
+// mean discharge q over a steady window of a regular or JONSWAP wave train, with its sampling
+// uncertainty, the individual overtopping events (N_ow, P_ov, V_max and their exceedance beside
+// EurOtop's Weibull), the incident toe conditions from the Mansard & Funke separation, and the
+// empirical formulas for the same conditions (EurOtop 2018, SPM/Weggel 1976). Written at the end
+// of a run as `overtopping.md` and the `overtopping` block of summary.json. The measured numbers
+// come from coastal/ (overtopping_rate, overtopping_events, reflection_analysis); this file
+// chooses the window, the wave height and period and the formulas, and says which.
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,7 +15,10 @@
 
 #include "app/preset/overtopping_formulas.h"
 #include "coastal/eurotop.h"
+#include "coastal/eurotop_volumes.h"
+#include "coastal/overtopping_events.h"
 #include "coastal/overtopping_rate.h"
+#include "coastal/reflection_analysis.h"
 #include "solver/spec.h"
 
 namespace overtop::app {
@@ -50,6 +55,25 @@ struct OvertoppingReport {
   double weggel_q0_star = 0.0, weggel_alpha = 0.0, weggel_deepwater_height = 0.0, weggel_runup = 0.0;
   std::string weggel_source;
 
+  // Issue 25: irregular waves, events and their distribution (filled for regular waves too).
+  bool irregular = false;            ///< JONSWAP: wave_height is Hm0, wave_period T_m-1,0, both spectral
+  double incident_hm0 = 0.0;         ///< m, of the separated incident spectrum (0: not measured)
+  double incident_tp = 0.0;          ///< s, its smoothed peak
+  double incident_tm10 = 0.0;        ///< s, its T_m-1,0
+  double separation_depth = 0.0;     ///< m, the depth at the separation gauges
+  double mean_wave_period = 0.0;     ///< s, T_m, the window over N_w
+  std::string waves_source;          ///< how N_w was counted
+  double q_standard_error = 0.0;     ///< m³/s per m
+  double event_min_volume = 0.0, event_min_gap = 0.0;  ///< m³/m, s: the event detection's thresholds
+  std::vector<coastal::OvertoppingEvent> events;
+  coastal::OvertoppingStatistics statistics;
+  coastal::OvertoppingVolumeDistribution eurotop_volumes;   ///< EurOtop's P_ov and b at EurOtop's q
+  coastal::OvertoppingVolumeDistribution measured_weibull;  ///< EurOtop's b at the measured q and P_ov
+  std::vector<std::string> charts;   ///< run-folder paths of the charts drawn
+  // The flume's mean level at the toe and the paddle's mean position over the window, when the
+  // run measures them (the wavemaker's water-level control, issue 25 parts 1–2).
+  std::optional<double> toe_mean_level, paddle_mean_position;
+
   double dimensionless_q() const;     ///< q/sqrt(g H³)
   double relative_freeboard() const;  ///< Rc/H
 };
@@ -78,10 +102,20 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
 
 /// Every gate's report for a finished run: the structure and waves from `spec`, the incident
 /// height from `metrics.reflection` when the run has Mansard & Funke gauges (else the target
-/// height). Empty when the case has no overtopping_gate, no structure or no regular waves.
+/// height); with `reflection` (the separation itself) also the incident spectrum's Hm0, Tp and
+/// T_m-1,0, which JONSWAP runs use as toe conditions. Empty when the case has no
+/// overtopping_gate, no structure or neither regular nor JONSWAP waves.
 std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& spec,
                                                        const std::vector<GateRecord>& gates,
                                                        const nlohmann::json& metrics, double end_time,
-                                                       const WeggelFormulaSpec& weggel);
+                                                       const WeggelFormulaSpec& weggel,
+                                                       const coastal::ReflectionReport* reflection = nullptr);
+
+/// The target spectrum's moments of a JONSWAP wave spec over its frequency range (the
+/// deterministic components'): Hm0 (m), T_m-1,0 and T_m02 (s).
+struct TargetSpectrum {
+  double hm0 = 0.0, tm10 = 0.0, tm02 = 0.0;
+};
+TargetSpectrum jonswap_target(const solver::WaveSpec& w);
 
 }  // namespace overtop::app

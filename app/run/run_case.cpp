@@ -11,6 +11,7 @@
 
 #include "app/io/atomic_file.h"
 #include "app/run/interrupt.h"
+#include "app/report/overtopping_charts.h"
 #include "app/report/overtopping_report.h"
 #include "app/run/profile_table.h"
 #include "app/run/progress.h"
@@ -18,6 +19,8 @@
 #include "app/run/run_folder.h"
 #include "render/colormap.h"
 #include "render/default_range.h"
+#include "render/frame_renderer.h"
+#include "render/png_writer.h"
 #include "solver/enum_names.h"
 #include "solver/restart_file.h"
 #include "solver/simulation.h"
@@ -147,10 +150,35 @@ void CaseRun::write_summary(int frames, double wall) const {
   nlohmann::json metrics = recorder_->metrics();
   // Overtopping gates: measured q and volume per wave beside the empirical formulas; the first
   // gate's two numbers also go into metrics, where compare's tables and charts read them.
-  const std::vector<OvertoppingReport> overtopping = run_overtopping_reports(
-      spec, recorder_->gate_records(), metrics, state.time, preset_.formulas.weggel);
+  const std::optional<coastal::ReflectionReport> separation = recorder_->reflection_report();
+  std::vector<OvertoppingReport> overtopping =
+      run_overtopping_reports(spec, recorder_->gate_records(), metrics, state.time, preset_.formulas.weggel,
+                              separation ? &*separation : nullptr);
   if (!overtopping.empty()) {
+    // The report's charts, drawn here because every caller has joined its render thread by now
+    // (ImGui's context is global). A chart that cannot be drawn is said in the summary, not fatal:
+    // the numbers are the report.
+    std::string chart_problem;
+    try {
+      const std::vector<OvertoppingChart> charts = overtopping_charts(
+          spec, overtopping, recorder_->gate_records(), separation ? &*separation : nullptr);
+      if (!charts.empty()) {
+        fs::create_directories(folder_ / "charts");
+        render::FrameRenderer chart_renderer(kOvertoppingChartWidth, kOvertoppingChartHeight);
+        render::Frame frame;
+        for (const OvertoppingChart& c : charts) {
+          chart_renderer.draw_chart(c.spec, kOvertoppingChartWidth, kOvertoppingChartHeight, frame);
+          render::write_png((folder_ / c.file).string(), frame);
+          for (OvertoppingReport& r : overtopping)
+            if (c.file.find("overtopping_" + r.gate + "_") != std::string::npos || c.file == "charts/incident_spectrum.png")
+              r.charts.push_back(c.file);
+        }
+      }
+    } catch (const std::exception& e) {
+      chart_problem = std::string("overtopping charts failed: ") + e.what();
+    }
     summary["overtopping"] = overtopping_json(overtopping.front());
+    if (!chart_problem.empty()) summary["overtopping"]["charts_problem"] = chart_problem;
     if (overtopping.size() > 1) {
       nlohmann::json all = nlohmann::json::array();
       for (const OvertoppingReport& r : overtopping) all.push_back(overtopping_json(r));

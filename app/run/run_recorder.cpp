@@ -190,6 +190,19 @@ std::vector<solver::ProbeReading> RunRecorder::record(solver::Simulation& sim, c
   return readings;
 }
 
+std::optional<coastal::ReflectionReport> RunRecorder::reflection_report() const {
+  if (reflection_records_.size() != 3 || !(wave_period_ > 0.0)) return std::nullopt;
+  // The longest whole number of wave periods in the window, so a regular wave falls on one bin.
+  // Records start at the first output instant at or past from_t.
+  double t0 = reflection_.from_t;
+  for (const coastal::GaugeRecord& r : reflection_records_)
+    if (!r.t.empty()) t0 = std::max(t0, r.t.front());
+  const double periods = std::floor((end_time_ - t0) / wave_period_);
+  const double t1 = t0 + std::max(periods, 1.0) * wave_period_;
+  return coastal::separate_incident_reflected(reflection_records_, wave_depth_, gravity_, t0, t1,
+                                              0.5 / wave_period_, 3.0 / wave_period_);
+}
+
 nlohmann::json RunRecorder::metrics() const {
   nlohmann::json m;
   m["noise_window_s"] = {window_start_, window_end_};
@@ -217,16 +230,8 @@ nlohmann::json RunRecorder::metrics() const {
     }
     m["breaking"] = j;
   }
-  if (reflection_records_.size() == 3 && wave_period_ > 0.0) {
-    // The longest whole number of wave periods in the window, so a regular wave falls on one bin.
-    // Records start at the first output instant at or past from_t.
-    double t0 = reflection_.from_t;
-    for (const coastal::GaugeRecord& r : reflection_records_)
-      if (!r.t.empty()) t0 = std::max(t0, r.t.front());
-    const double periods = std::floor((end_time_ - t0) / wave_period_);
-    const double t1 = t0 + std::max(periods, 1.0) * wave_period_;
-    const coastal::ReflectionReport r = coastal::separate_incident_reflected(
-        reflection_records_, wave_depth_, gravity_, t0, t1, 0.5 / wave_period_, 3.0 / wave_period_);
+  if (const std::optional<coastal::ReflectionReport> reflection = reflection_report()) {
+    const coastal::ReflectionReport& r = *reflection;
     nlohmann::json j;
     j["method"] = "Mansard & Funke (1980), three gauges";
     j["gauges"] = reflection_.gauges;
@@ -238,6 +243,10 @@ nlohmann::json RunRecorder::metrics() const {
     j["reflected_height_m"] = r.reflected_height;
     j["reflection_coefficient"] = r.reflection_coefficient;
     j["incident_peak_period_s"] = r.peak_period;
+    j["incident_tp_smoothed_s"] = r.incident_tp;
+    j["incident_tm10_s"] = r.incident_tm10;
+    j["incident_tm02_s"] = r.incident_tm02;
+    j["depth_m"] = wave_depth_;
     m["reflection"] = j;
   }
   return m;

@@ -4,6 +4,7 @@
 // the window the preset states, for summary.json.
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -32,6 +33,9 @@ class RunRecorder {
   // Averages over the noise window and end-of-run numbers, for summary.json "metrics"; with
   // reflection_analysis gauges also "reflection" (Mansard & Funke incident/reflected heights).
   nlohmann::json metrics() const;
+  // The Mansard & Funke separation over the reflection window (with its incident spectrum), when
+  // the preset names three gauges and a wavemaker with a period; what metrics()'s "reflection" says.
+  std::optional<coastal::ReflectionReport> reflection_report() const;
   // Each overtopping_gate's cumulative volume at every output instant, for the overtopping report.
   const std::vector<GateRecord>& gate_records() const { return gate_records_; }
 

@@ -1,9 +1,11 @@
 // The overtopping report from hand-made numbers (no simulation): the steady window, the
 // summary.json block's key names and values, the formulas it quotes and overtopping.md.
+#include "app/report/overtopping_charts.h"
 #include "app/report/overtopping_report.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "coastal/eurotop.h"
@@ -158,6 +160,119 @@ TEST(OvertoppingReport, NoStructureNoReport) {
   solver::CaseSpec spec = sloping_case();
   spec.structure.reset();
   EXPECT_TRUE(run_overtopping_reports(spec, {steady_gate(1.2)}, {}, 20.0, {}).empty());
+}
+
+// Issue 25: a JONSWAP run takes Hm0 and T_m-1,0 of the separated incident spectrum as toe
+// conditions, counts N_w over T_m02, finds the gate's events and their statistics.
+solver::CaseSpec jonswap_case() {
+  solver::CaseSpec spec = sloping_case();
+  spec.dr0 = 0.01;
+  spec.waves.type = solver::WaveType::Jonswap;
+  spec.waves.height = 0.08;
+  spec.waves.period = 1.2;
+  return spec;
+}
+
+coastal::ReflectionReport separation() {
+  coastal::ReflectionReport r;
+  r.ok = true;
+  r.incident_hm0 = 0.07;
+  r.incident_tp = 1.25;
+  r.incident_tm10 = 1.1;
+  r.incident_tm02 = 0.9;
+  r.window_start = 5.0;
+  r.window_end = 20.0;
+  for (int k = 1; k <= 40; ++k) r.bins.push_back({0.1 * k, 1e-4 / k, 1e-5 / k});
+  return r;
+}
+
+// Three overtopping events of 2, 1 and 4 litres per metre after the window starts.
+GateRecord three_events() {
+  GateRecord g{"crest", {}, {}};
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.02 * k;
+    double v = 0.0;
+    for (const auto& [start, volume] : {std::pair{9.0, 2e-3}, std::pair{12.0, 1e-3}, std::pair{15.5, 4e-3}})
+      v += volume * std::clamp((t - start) / 0.3, 0.0, 1.0);
+    g.t.push_back(t);
+    g.volume.push_back(v);
+  }
+  return g;
+}
+
+TEST(OvertoppingReport, JonswapRunUsesTheIncidentSpectrumAndCountsEvents) {
+  const nlohmann::json metrics = {{"reflection", {{"ok", true}, {"incident_height_m", 0.07}, {"gauges", {"g1", "g2", "g3"}}}}};
+  const coastal::ReflectionReport sep = separation();
+  const std::vector<OvertoppingReport> reports =
+      run_overtopping_reports(jonswap_case(), {three_events()}, metrics, 20.0, {}, &sep);
+  ASSERT_EQ(reports.size(), 1u);
+  const OvertoppingReport& r = reports[0];
+  EXPECT_TRUE(r.irregular);
+  EXPECT_DOUBLE_EQ(r.wave_height, 0.07);
+  EXPECT_DOUBLE_EQ(r.wave_period, 1.1);  // T_m-1,0 for EurOtop
+  EXPECT_DOUBLE_EQ(r.incident_tp, 1.25);
+  EXPECT_DOUBLE_EQ(r.mean_wave_period, 0.9);
+  const double length = r.window_end - r.window_start;
+  EXPECT_EQ(r.waves, static_cast<int>(std::lround(length / 0.9)));
+  ASSERT_EQ(r.statistics.overtopping_waves, 3);
+  EXPECT_NEAR(r.statistics.max_volume, 4e-3, 1e-12);
+  EXPECT_NEAR(r.statistics.probability, 3.0 / r.waves, 1e-12);
+  EXPECT_NEAR(r.mean_q, 7e-3 / length, 1e-9);
+  EXPECT_GT(r.q_standard_error, 0.0);
+  EXPECT_TRUE(r.eurotop_volumes.ok) << r.eurotop_volumes.note;
+  EXPECT_TRUE(r.measured_weibull.ok);
+  EXPECT_NEAR(r.measured_weibull.probability, r.statistics.probability, 1e-12);
+
+  nlohmann::json j = overtopping_json(r);
+  EXPECT_EQ(j["wave_type"], "jonswap");
+  EXPECT_EQ(j["overtopping_waves"], 3);
+  EXPECT_EQ(j["event_volumes_m3_per_m"].size(), 3u);
+  EXPECT_TRUE(j["eurotop"]["q_energy_equivalent_hm0_m3_per_s_per_m"].is_null());
+  EXPECT_FALSE(j.contains("toe_mean_level_m"));  // only when the run measures it
+  OvertoppingReport with_level = r;
+  with_level.toe_mean_level = 0.398;
+  with_level.paddle_mean_position = 0.004;
+  j = overtopping_json(with_level);
+  EXPECT_DOUBLE_EQ(j["toe_mean_level_m"].get<double>(), 0.398);
+  EXPECT_DOUBLE_EQ(j["paddle_mean_position_m"].get<double>(), 0.004);
+  const std::string md = overtopping_markdown({with_level}, "irregular");
+  EXPECT_NE(md.find("mean level at the toe | 0.398 m"), std::string::npos) << md;
+  EXPECT_NE(md.find("overtopping waves N_ow | 3"), std::string::npos) << md;
+  EXPECT_NE(md.find("Irregular (JONSWAP) waves"), std::string::npos);
+
+  const render::ChartSpec exceedance = volume_exceedance_chart(r);
+  EXPECT_TRUE(exceedance.log_y);
+  ASSERT_FALSE(exceedance.series.empty());
+  const render::Series& measured = exceedance.series.back();
+  EXPECT_EQ(measured.xs, (std::vector<double>{r.events[2].volume, r.events[0].volume, r.events[1].volume}));
+  EXPECT_EQ(measured.ys, (std::vector<double>{0.25, 0.5, 0.75}));
+  const render::ChartSpec spectrum = incident_spectrum_chart(jonswap_case().waves, sep);
+  // The target's integral over the preset's range is Hm0²/16 (midpoint rule: 0.5 %).
+  const render::Series& target = spectrum.series.front();
+  double m0 = 0.0;
+  for (std::size_t i = 1; i < target.xs.size(); ++i)
+    m0 += 0.5 * (target.ys[i] + target.ys[i - 1]) * (target.xs[i] - target.xs[i - 1]);
+  EXPECT_NEAR(4.0 * std::sqrt(m0), 0.08, 0.005 * 0.08);
+}
+
+TEST(OvertoppingReport, NoOvertoppingIsZerosAndSaysHowManyWaves) {
+  GateRecord flat{"crest", {}, {}};
+  for (int k = 0; k <= 1000; ++k) {
+    flat.t.push_back(0.02 * k);
+    flat.volume.push_back(0.0);
+  }
+  const coastal::ReflectionReport sep = separation();
+  const std::vector<OvertoppingReport> reports = run_overtopping_reports(jonswap_case(), {flat}, {}, 20.0, {}, &sep);
+  ASSERT_EQ(reports.size(), 1u);
+  const nlohmann::json j = overtopping_json(reports[0]);
+  EXPECT_EQ(j["mean_q_m3_per_s_per_m"], 0.0);
+  EXPECT_EQ(j["overtopping_waves"], 0);
+  EXPECT_EQ(j["overtopping_probability"], 0.0);
+  EXPECT_EQ(j["max_volume_m3_per_m"], 0.0);
+  EXPECT_EQ(j["mean_q_standard_error_m3_per_s_per_m"], 0.0);
+  const std::string md = overtopping_markdown(reports, "flat");
+  EXPECT_NE(md.find("**No overtopping in " + std::to_string(reports[0].waves) + " waves.**"), std::string::npos) << md;
+  EXPECT_NE(volume_exceedance_chart(reports[0]).title.find("no overtopping in"), std::string::npos);
 }
 
 }  // namespace
