@@ -36,12 +36,8 @@ std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, c
       }
       continue;
     }
-    if (v > peak + rise) {
-      peak = v;
-      peak_time = t[i];
-    } else if (v > peak) {
-      peak = v;
-    }
+    if (v > peak + rise) peak_time = t[i];  // still rising: the gap restarts
+    peak = std::max(peak, v);
     if (t[i] - peak_time >= min_gap) {
       current.end = t[i];
       current.volume = v - level;

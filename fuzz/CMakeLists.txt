@@ -15,7 +15,9 @@ find_package(fmt REQUIRED)
 file(GLOB fuzzed_sources CONFIGURE_DEPENDS
      ${OVERTOP_ROOT}/solver/*.cpp ${OVERTOP_ROOT}/solver/probes/*.cpp ${OVERTOP_ROOT}/coastal/*.cpp
      ${OVERTOP_ROOT}/app/preset/*.cpp)
-list(APPEND fuzzed_sources ${OVERTOP_ROOT}/app/io/csv_reader.cpp ${OVERTOP_ROOT}/app/gui/script.cpp)
+# overtopping_report.cpp: the loader's warning for an overtopping window of few waves (no render in it).
+list(APPEND fuzzed_sources ${OVERTOP_ROOT}/app/io/csv_reader.cpp ${OVERTOP_ROOT}/app/gui/script.cpp
+     ${OVERTOP_ROOT}/app/report/overtopping_report.cpp)
 add_library(overtop_fuzzed STATIC ${fuzzed_sources})
 target_compile_features(overtop_fuzzed PUBLIC cxx_std_20)
 target_include_directories(overtop_fuzzed PUBLIC ${OVERTOP_ROOT})

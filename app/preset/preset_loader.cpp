@@ -20,6 +20,7 @@
 #include "app/preset/camera_view.h"
 #include "app/preset/json_reader.h"
 #include "app/preset/set_override.h"
+#include "app/report/overtopping_report.h"
 #include "render/colormap.h"
 #include "solver/probes/probe.h"
 #include "solver/probes/wave_gauge.h"
@@ -641,6 +642,13 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
     result.warnings = std::move(window_warnings);
     for (const solver::SpecProblem& w : solver::fill_warnings(preset.spec))
       result.warnings.push_back({file, w.path, w.expected, w.found});
+    if (const std::optional<ExpectedWindow> w = expected_overtopping_window(preset.spec); w && w->waves < 20)
+      result.warnings.push_back(
+          {file, "/duration",
+           fmt::format("a duration whose overtopping window holds at least 20 waves (T_m02 = {:.3g} s of the target "
+                       "spectrum: about {:.4g} s more)",
+                       w->mean_period, (20 - w->waves) * w->mean_period),
+           fmt::format("{} waves in the window {:.4g}–{:.4g} s", w->waves, w->start, w->end)});
     absolute_data_paths(preset, resolved);
     preset.resolved = std::move(resolved);
     result.preset = std::move(preset);

@@ -290,6 +290,25 @@ TargetSpectrum jonswap_target(const solver::WaveSpec& w) {
   return t;
 }
 
+std::optional<ExpectedWindow> expected_overtopping_window(const solver::CaseSpec& spec) {
+  if (!spec.structure || spec.waves.type != solver::WaveType::Jonswap || !(spec.waves.period > 0.0) ||
+      !(spec.waves.depth > 0.0))
+    return std::nullopt;
+  bool gate = false;
+  for (const solver::ProbeSpec& p : spec.probes) gate = gate || p.type == solver::ProbeType::OvertoppingGate;
+  if (!gate) return std::nullopt;
+  const double period = spec.waves.period;
+  const double ramp = spec.waves.start_time + (spec.waves.ramp_time < 0.0 ? 2.0 * period : spec.waves.ramp_time);
+  const coastal::SteadyWindow w = coastal::steady_window(ramp, spec.structure->toe_x - spec.waves.paddle_x, period,
+                                                         spec.waves.depth, spec.duration, spec.gravity.norm());
+  ExpectedWindow e;
+  e.start = w.start;
+  e.end = w.end;
+  e.mean_period = jonswap_target(spec.waves).tm02;
+  e.waves = e.mean_period > 0.0 ? static_cast<int>(std::lround(std::max(0.0, w.end - w.start) / e.mean_period)) : 0;
+  return e;
+}
+
 std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& spec,
                                                        const std::vector<GateRecord>& gates,
                                                        const nlohmann::json& metrics, double end_time,

@@ -118,4 +118,14 @@ struct TargetSpectrum {
 };
 TargetSpectrum jonswap_target(const solver::WaveSpec& w);
 
+/// How many waves the report's window of a JONSWAP overtopping case will hold (the window over
+/// the target spectrum's T_m02), and the window; nothing for other cases. Issue 25: a window of
+/// fewer than 20 waves gets a warning before the run.
+struct ExpectedWindow {
+  double start = 0.0, end = 0.0;  // s
+  int waves = 0;
+  double mean_period = 0.0;       // s, T_m02 of the target
+};
+std::optional<ExpectedWindow> expected_overtopping_window(const solver::CaseSpec& spec);
+
 }  // namespace overtop::app
