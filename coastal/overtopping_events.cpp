@@ -12,7 +12,7 @@ std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, c
   if (t.size() != volume.size() || t.empty() || !(window_end > window_start)) return events;
   const double rise = std::max(0.0, 0.25 * min_volume);
   bool open = false, started = false;
-  double level = 0.0, level_time = 0.0, peak = 0.0, peak_time = 0.0;
+  double level = 0.0, level_time = 0.0, anchor = 0.0, peak_time = 0.0;
   OvertoppingEvent current;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] < window_start) continue;
@@ -31,13 +31,17 @@ std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, c
       } else if (v - level > min_volume) {
         open = true;
         current.start = level_time;
-        peak = v;
+        anchor = v;
         peak_time = t[i];
       }
       continue;
     }
-    if (v > peak + rise) peak_time = t[i];  // still rising: the gap restarts
-    peak = std::max(peak, v);
+    // Still rising: the gap restarts. Measured from the value when it last restarted, so a slow
+    // flow whose samples each add little keeps its event open.
+    if (v > anchor + rise) {
+      anchor = v;
+      peak_time = t[i];
+    }
     if (t[i] - peak_time >= min_gap) {
       current.end = t[i];
       current.volume = v - level;

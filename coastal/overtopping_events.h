@@ -17,8 +17,8 @@ struct OvertoppingEvent {
 
 /// The events in [window_start, window_end] of a cumulative volume series V(t) (t ascending). An
 /// event opens when V has risen more than `min_volume` above the level it rests at (noise of a
-/// few particles crossing back and forth stays below it), and closes once V has not risen past its
-/// event maximum by more than min_volume / 4 for `min_gap` seconds; its volume is V at the close
+/// few particles crossing back and forth stays below it), and closes once V has not risen by more
+/// than min_volume / 4 for `min_gap` seconds; its volume is V at the close
 /// minus the resting level (so water that flows back is not counted). An event open at the window's
 /// end closes there. The volumes of all events plus the sub-threshold creep add up to the series'
 /// rise over the window.

@@ -69,6 +69,16 @@ TEST(OvertoppingEvents, NoiseBelowTheThresholdIsNoEventAndBackflowIsNotCounted) 
   EXPECT_NEAR(cut[0].end, 3.0, 0.041);
 }
 
+TEST(OvertoppingEvents, ASlowFlowWhoseSamplesEachAddLittleIsOneEvent) {
+  // 1e-3 m³/m over 2 s: about 2e-5 per 0.04 s sample, below the restart step min_volume/4 = 2.5e-5.
+  std::vector<double> t, v;
+  series({{1.0, 2.0, 1e-3}}, 5.0, t, v);
+  const auto events = overtopping_events(t, v, 0.0, 5.0, 1e-4, 0.2);
+  ASSERT_EQ(events.size(), 1u);
+  // The tail after the event closes is less than one restart step (min_volume/4).
+  EXPECT_NEAR(events[0].volume, 1e-3, 2.5e-5);
+}
+
 TEST(OvertoppingEvents, StatisticsAndTheSamplingErrorOfTheMeanDischarge) {
   const std::vector<OvertoppingEvent> events = {{1, 2, 1e-3}, {5, 6, 3e-3}, {9, 10, 2e-3}};
   const OvertoppingStatistics s = overtopping_statistics(events, 10, 20.0);
