@@ -45,7 +45,7 @@ std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, c
     if (t[i] - peak_time >= min_gap) {
       current.end = t[i];
       current.volume = v - level;
-      events.push_back(current);
+      if (current.volume >= 0.5 * min_volume) events.push_back(current);  // else it went back
       open = false;
       level = v;
       level_time = t[i];
@@ -57,7 +57,7 @@ std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, c
     for (std::size_t i = 0; i < t.size() && t[i] <= window_end; ++i) last = i;
     current.end = t[last];
     current.volume = volume[last] - level;
-    events.push_back(current);
+    if (current.volume >= 0.5 * min_volume) events.push_back(current);
   }
   return events;
 }

@@ -19,7 +19,8 @@ struct OvertoppingEvent {
 /// event opens when V has risen more than `min_volume` above the level it rests at (noise of a
 /// few particles crossing back and forth stays below it), and closes once V has not risen by more
 /// than min_volume / 4 for `min_gap` seconds; its volume is V at the close
-/// minus the resting level (so water that flows back is not counted). An event open at the window's
+/// minus the resting level (so water that flows back is not counted), and an event whose net
+/// volume is then below min_volume / 2 (the water went back) is dropped. An event open at the window's
 /// end closes there. The volumes of all events plus the sub-threshold creep add up to the series'
 /// rise over the window.
 std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, const std::vector<double>& volume,

@@ -211,8 +211,9 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
       << " whole waves) |\n"
       << "| volume per wave | " << fmt::format("{:.4g}", r.volume_per_wave) << " m³/m |\n"
       << "| mean q | " << fmt::format("{:.4g}", r.mean_q) << " m³/s per m = " << fmt::format("{:.4g}", 1000.0 * r.mean_q) << " l/s per m |\n"
-      << "| wave height H | " << fmt::format("{:.4g}", r.wave_height) << " m (" << r.wave_height_source << ") |\n"
-      << "| period T | " << fmt::format("{:.4g}", r.wave_period) << " s |\n"
+      << (r.irregular ? "| spectral height Hm0 | " : "| wave height H | ") << fmt::format("{:.4g}", r.wave_height) << " m ("
+      << r.wave_height_source << ") |\n"
+      << (r.irregular ? "| period T_m-1,0 | " : "| period T | ") << fmt::format("{:.4g}", r.wave_period) << " s |\n"
       << "| crest freeboard Rc | " << fmt::format("{:.4g}", r.crest_freeboard) << " m |\n"
       << "| toe depth h | " << fmt::format("{:.4g}", r.toe_depth) << " m |\n"
       << "| structure | " << (r.slope > 0.0 ? "smooth slope 1:" + fmt::format("{:.3g}", r.slope) : std::string("vertical wall"))
@@ -222,9 +223,11 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
       << "| empirical formula | q [m³/s per m] | band | notes |\n|---|---|---|---|\n"
       << "| EurOtop (2018) eq " << r.eurotop.equation << " | " << fmt::format("{:.4g}", r.eurotop.q) << " | " << fmt::format("{:.4g}", r.eurotop.q_lower)
       << " – " << fmt::format("{:.4g}", r.eurotop.q_upper) << " (±1σ of the coefficients) | " << r.eurotop.note << " |\n"
-      << "| EurOtop, energy-equivalent Hm0 = √2·H | " << fmt::format("{:.4g}", r.eurotop_energy_equivalent.q) << " | "
-      << fmt::format("{:.4g}", r.eurotop_energy_equivalent.q_lower) << " – " << fmt::format("{:.4g}", r.eurotop_energy_equivalent.q_upper)
-      << " | sensitivity to the Hm0 convention |\n"
+      << (r.irregular ? std::string()
+                      : "| EurOtop, energy-equivalent Hm0 = √2·H | " + fmt::format("{:.4g}", r.eurotop_energy_equivalent.q) +
+                            " | " + fmt::format("{:.4g}", r.eurotop_energy_equivalent.q_lower) + " – " +
+                            fmt::format("{:.4g}", r.eurotop_energy_equivalent.q_upper) +
+                            " | sensitivity to the Hm0 convention |\n")
       << "| SPM/Weggel (1976), ACES | " << (r.weggel_q ? fmt::format("{:.4g}", *r.weggel_q) : std::string("–")) << " | – | Q*0 = "
       << (r.weggel_q0_star > 0.0 ? fmt::format("{:.4g}", r.weggel_q0_star) : std::string("not given")) << ", α = " << fmt::format("{:.4g}", r.weggel_alpha)
       << ", H0 = " << fmt::format("{:.4g}", r.weggel_deepwater_height) << " m, run-up R = " << fmt::format("{:.4g}", r.weggel_runup) << " m; "
@@ -253,15 +256,15 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
       << "- H is the incident height from the Mansard & Funke (1980) separation when the run has three gauges for "
          "it, otherwise the preset's target height at the paddle; no shoaling correction is made between there "
          "and the toe.\n";
-  s << "- Individual events: an event opens when the gate's cumulative volume has risen more than two particle "
-       "areas (2·dr0², m³/m) above its resting level and closes when it has not risen for 0.2·T_m; its volume is "
-       "the net rise, so water that flows back is not counted. The standard error of q treats the N_w waves as "
+  s << "- Individual events: an event opens when the gate's cumulative volume has risen by a particle "
+       "(0.9·dr0², m³/m) above its resting level and closes when it has not risen for 0.2·T_m; its volume is "
+       "the net rise, so water that flows back is not counted (an event that nets under half a particle is dropped). The standard error of q treats the N_w waves as "
        "independent (each overtopping with its event's volume or not at all); wave groups correlate successive "
        "waves, so the true sampling uncertainty is larger.\n"
     << "- EurOtop's volume distribution (smooth slopes): P_ov = exp(−(sqrt(−ln 0.02)·Rc/Ru2%)²) with Ru2% from "
        "eqs 5.1/5.2, Weibull shape b = 0.73 + 55 (q/(g Hm0 T_m-1,0))^0.8 and scale a = q T_m/(P_ov Γ(1 + 1/b)); "
        "V_max = a (ln N_ow)^(1/b). Drawn at EurOtop's q and, with the measured q and P_ov, to compare the "
-       "shape alone.\n";
+       "shape alone.\n"
     << "- The ±1σ band moves a and b together by one standard deviation the way that raises (a + σa, b − σb) "
        "or lowers (a − σa, b + σb) q, as the reference CSV's design columns do.\n"
     << "- Smooth slopes: the smaller of eqs 5.10 and 5.11; vertical walls: 7.1 when h/Hm0 > 4, else 7.5 "
@@ -395,9 +398,10 @@ std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& s
       if (irregular) r.eurotop_energy_equivalent = r.eurotop;  // the √2 H convention is for regular waves
       r.mean_wave_period = mean_period;
       r.waves_source = waves_source;
-      // Events: more than two particle areas is water over the crest, not a particle jittering at
-      // the gate; a pause of 0.2 T_m separates the overtopping of successive waves.
-      r.event_min_volume = 2.0 * spec.dr0 * spec.dr0;
+      // Events: the gate counts whole particles (m/ρ ≈ dr0² each), so one particle that stays over
+      // is the smallest event; one that jitters back and forth nets zero and is dropped. A pause of
+      // 0.2 T_m separates the overtopping of successive waves.
+      r.event_min_volume = 0.9 * spec.dr0 * spec.dr0;
       r.event_min_gap = 0.2 * mean_period;
       if (length > 0.0)
         r.events = coastal::overtopping_events(g_rec.t, g_rec.volume, rate.window_start, rate.window_end,
