@@ -61,8 +61,8 @@ render::ChartSpec volume_exceedance_chart(const OvertoppingReport& r) {
   double v_top = volumes.empty() ? 0.0 : volumes.front();
   for (const coastal::OvertoppingVolumeDistribution* d : {&r.eurotop_volumes, &r.measured_weibull})
     if (d->ok) v_top = std::max(v_top, d->max_volume(std::max(2.0, d->probability * r.waves)) * 1.2);
+  if (volumes.empty()) c.title += ": no overtopping in " + std::to_string(r.waves) + " waves";
   if (!(v_top > 0.0)) {
-    c.title += ": no overtopping in " + std::to_string(r.waves) + " waves";
     c.x_range = std::array<double, 2>{0.0, 1.0};
     c.y_range = std::array<double, 2>{1e-3, 1.0};
     return c;
