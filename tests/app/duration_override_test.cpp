@@ -32,7 +32,8 @@ TEST(DurationOverride, EveryShippedPresetShortensWithItsWindowsMoved) {
       EXPECT_EQ(r.preset->resolved.at(nlohmann::json::json_pointer(w.pointer)).get<double>(), now);
     }
   }
-  EXPECT_EQ(moved, 7);  // still_water, standing_wave and the five presets with a reflection analysis
+  // still_water, standing_wave and the seven presets with a reflection analysis (two of them CLASH's)
+  EXPECT_EQ(moved, 9);
 }
 
 TEST(DurationOverride, TheMovedWindowKeepsItsFractionOfTheRun) {
