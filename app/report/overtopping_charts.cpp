@@ -12,7 +12,7 @@ namespace overtop::app {
 
 render::ChartSpec cumulative_volume_chart(const OvertoppingReport& r, const GateRecord& gate) {
   render::ChartSpec c;
-  c.title = "Overtopping at gate " + r.gate + ": " + std::to_string(r.statistics.overtopping_waves) + " events in " +
+  c.title = "Overtopping at gate \"" + r.gate + "\": " + std::to_string(r.statistics.overtopping_waves) + " events in " +
             std::to_string(r.waves) + " waves, q = " + fmt::format("{:.3g}", r.mean_q) + " m³/s per m";
   c.x_label = "t [s]";
   c.y_label = "cumulative volume V [m³/m]";
@@ -44,7 +44,7 @@ render::ChartSpec cumulative_volume_chart(const OvertoppingReport& r, const Gate
 
 render::ChartSpec volume_exceedance_chart(const OvertoppingReport& r) {
   render::ChartSpec c;
-  c.title = "Individual overtopping volumes at gate " + r.gate + " (N_ow = " + std::to_string(r.statistics.overtopping_waves) +
+  c.title = "Individual overtopping volumes at gate \"" + r.gate + "\" (N_ow = " + std::to_string(r.statistics.overtopping_waves) +
             ")";
   c.x_label = "volume per event V [m³/m]";
   c.y_label = "P(V_i > V) among overtopping waves [-]";
