@@ -748,8 +748,27 @@ class Checker {
     for (const std::string& name : r.gauges)
       for (const ProbeSpec& p : spec_.probes)
         if (p.name == name && p.type == ProbeType::WaveGauge) xs.push_back(p.x);
-    if (xs.size() != 3 || xs[0] == xs[1] || xs[1] == xs[2] || xs[0] == xs[2])
+    if (xs.size() != 3 || xs[0] == xs[1] || xs[1] == xs[2] || xs[0] == xs[2]) {
       add("/reflection_analysis/gauges", "three wave gauges at different x", count_text(xs.size(), "gauge"));
+    } else if (spec_.waves.period > 0.0) {
+      // Mansard & Funke's least-squares fit is singular when every spacing is near a multiple of
+      // half the wavelength (9 − |Σ e^{2ik x_p}|² → 0): refused at the peak period, with the same
+      // bound the separation uses to skip a frequency (coastal/reflection_analysis.cpp).
+      const Real depth = r.depth > 0.0 ? r.depth : spec_.waves.depth;
+      const Real k = coastal::wave_number(2.0 * kPi / spec_.waves.period, depth, spec_.gravity.norm());
+      if (k > 0.0) {
+        Real re = 0.0, im = 0.0;
+        for (Real x : xs) {
+          re += std::cos(2.0 * k * (x - xs[0]));
+          im += std::sin(2.0 * k * (x - xs[0]));
+        }
+        if (9.0 - (re * re + im * im) < 0.9)
+          add("/reflection_analysis/gauges",
+              "three gauges whose spacings are not all near multiples of half the peak wavelength, L/2 = " +
+                  fmt::format("{:.3g}", kPi / k) + " m (the incident/reflected separation is singular there)",
+              "spacings " + fmt::format("{:.3g}", xs[1] - xs[0]) + " m and " + fmt::format("{:.3g}", xs[2] - xs[0]) + " m");
+      }
+    }
     need(r.from_t >= 0.0 && r.from_t < spec_.duration, "/reflection_analysis/from_t",
          "a time in [0, duration) (s)", r.from_t);
     if (!(r.depth > 0.0) && !(spec_.waves.depth > 0.0))
