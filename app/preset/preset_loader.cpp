@@ -20,6 +20,7 @@
 #include "app/preset/camera_view.h"
 #include "app/preset/json_reader.h"
 #include "app/preset/set_override.h"
+#include "app/report/overtopping_report.h"
 #include "render/colormap.h"
 #include "solver/probes/probe.h"
 #include "solver/probes/wave_gauge.h"
@@ -301,7 +302,7 @@ void read_waves(JsonObject root, const std::filesystem::path& preset_dir, solver
   if (w.type == WaveType::None) {
     for (const char* key : {"height", "period", "depth", "ramp_time", "absorption", "absorption_drift_time",
                             "paddle_x", "paddle_top", "paddle_layers", "start_time", "gamma", "seed",
-                            "components", "frequency_range", "file"})
+                            "components", "frequency_range", "synthesis", "file"})
       obj.forbid(key, "no wavemaker without a \"type\"");
   } else {
     const bool spectral = w.type == WaveType::Jonswap;
@@ -336,12 +337,13 @@ void read_waves(JsonObject root, const std::filesystem::path& preset_dir, solver
       const int seed = obj.integer("seed", static_cast<int>(w.seed));
       need(obj, "seed", seed >= 0, "an integer >= 0", seed);
       w.seed = static_cast<std::uint64_t>(std::max(seed, 0));
+      w.synthesis = obj.choice("synthesis", w.synthesis, solver::kWaveSynthesisNames);
       w.components = obj.integer("components", w.components);
       Point range = obj.point("frequency_range", {w.f_min_over_fp, w.f_max_over_fp});
       w.f_min_over_fp = range[0];
       w.f_max_over_fp = range[1];
     } else {
-      for (const char* key : {"gamma", "seed", "components", "frequency_range"})
+      for (const char* key : {"gamma", "seed", "components", "frequency_range", "synthesis"})
         obj.forbid(key, "only \"jonswap\" waves take it");
     }
     if (w.type == WaveType::File) {
@@ -640,6 +642,13 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
     result.warnings = std::move(window_warnings);
     for (const solver::SpecProblem& w : solver::fill_warnings(preset.spec))
       result.warnings.push_back({file, w.path, w.expected, w.found});
+    if (const std::optional<ExpectedWindow> w = expected_overtopping_window(preset.spec); w && w->waves < 20)
+      result.warnings.push_back(
+          {file, "/duration",
+           fmt::format("a duration whose overtopping window holds at least 20 waves (T_m02 = {:.3g} s of the target "
+                       "spectrum: about {:.4g} s more)",
+                       w->mean_period, (20 - w->waves) * w->mean_period),
+           fmt::format("{} waves in the window {:.4g}–{:.4g} s", w->waves, w->start, w->end)});
     absolute_data_paths(preset, resolved);
     preset.resolved = std::move(resolved);
     result.preset = std::move(preset);
