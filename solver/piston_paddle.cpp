@@ -212,34 +212,45 @@ PaddleMotion PistonPaddle::motion(Real t) const {
 
 Real absorption_gauge_offset(Real depth, Real support) { return std::max(0.5 * depth, support); }
 
-void PistonPaddle::absorb(Real t, Real dt, Real eta_measured, Real dx) {
+void PistonPaddle::absorb(Real t, Real dt, Real eta_measured, Real dx, Real face_x) {
   if (!(dt > 0.0)) return;
-  const Real filter_time = std::max(period_ / 20.0, 4.0 * dt);
-  if (!filter_started_) {
-    eta_filtered_ = eta_measured;
-    filter_started_ = true;
-  } else {
-    eta_filtered_ += (eta_measured - eta_filtered_) * std::min(1.0, dt / filter_time);
+  if (!absorber_ || dx != absorber_dx_) {
+    AbsorptionDesignSpec design;
+    design.depth = spec_.depth;
+    design.g = g_;
+    design.gauge_offset = dx;
+    const Real f0 = 1.0 / period_;
+    if (spec_.type == WaveType::Jonswap) {
+      design.f_lo = spec_.f_min_over_fp * f0;
+      design.f_hi = spec_.f_max_over_fp * f0;
+      design.f_peak = f0;
+      design.gamma = spec_.gamma;
+    } else {
+      design.f_lo = 0.5 * f0;
+      design.f_hi = 3.0 * f0;
+      if (spec_.type == WaveType::Regular) design.f_peak = f0;
+    }
+    absorber_.emplace(design);
+    absorber_dx_ = dx;
+    WaveSpec generating = spec_;
+    generating.absorption = false;
+    const PaddleTravel travel = paddle_travel(generating, g_);
+    correction_limit_ = std::max(travel.back, travel.forward) + 0.5 * stroke_;
   }
-  // The filter's output lags by about filter_time; the target is lagged the same way so that
-  // it cancels the generated wave and leaves the reflected one.
-  const Real reflected = eta_filtered_ - target_elevation(t - filter_time, dx);
-  // The reflected wave seen dx in front of the face reaches the face dx/c later: the correction
-  // uses the value measured dx/c ago (less the filter's lag), so it acts on the wave that is at
-  // the face now. c = sqrt(g d), the speed of the long waves that need absorbing most.
-  history_.push_back({t, reflected});
-  const Real delay = std::max(0.0, dx / std::sqrt(g_ * spec_.depth) - filter_time);
-  const Real wanted = t - delay;
-  while (history_.size() > 2 && history_[1].first <= wanted) history_.pop_front();
-  Real eta_r = history_.front().second;
-  if (history_.size() >= 2 && history_[0].first < wanted) {
-    const auto& a = history_[0];
-    const auto& b = history_[1];
-    eta_r = a.second + (b.second - a.second) * std::clamp((wanted - a.first) / (b.first - a.first), 0.0, 1.0);
-  }
+  // The gauge is dx in front of the face, which is face_x from its rest position: the target
+  // elevation there, not at rest + dx (a phase error of k·X that would read as a reflection).
+  const Real reflected = eta_measured - target_elevation(t, face_x + dx);
+  absorber_->add(t, dt, reflected);
   const Real drift_time = spec_.absorption_drift_time > 0.0 ? spec_.absorption_drift_time : 10.0 * period_;
-  // Schäffer & Klopman (2000): ΔU = −sqrt(g/d) η_R; the leak −X_c/τ keeps the mean position.
-  const Real u_new = -std::sqrt(g_ / spec_.depth) * eta_r - correction_x_ / drift_time;
+  // The velocity for the coming step (the paddle is moved to its state at t + dt/2), plus the
+  // leak −X_c/τ that pulls the correction stroke back to zero (a random walk of the filter's
+  // residual low-frequency output would otherwise accumulate).
+  Real u_new = absorber_->velocity(t + 0.5 * dt) - correction_x_ / drift_time;
+  const Real x_new = correction_x_ + u_new * dt;
+  if (correction_limit_ > 0.0 && std::abs(x_new) > correction_limit_) {
+    u_new = (std::clamp(x_new, -correction_limit_, correction_limit_) - correction_x_) / dt;
+    saturated_time_ += dt;
+  }
   correction_a_ = (u_new - correction_u_) / dt;
   correction_u_ = u_new;
   correction_x_ += correction_u_ * dt;

@@ -4,10 +4,10 @@
 // a displacement time series; and active absorption, a linear correction of the paddle velocity
 // from the elevation measured in front of it. Simulation moves the paddle's particles with it
 // before each step, so the hook is the same for every scheme.
-#include <deque>
-#include <utility>
+#include <optional>
 #include <vector>
 
+#include "active_absorption.h"
 #include "spec.h"
 #include "wave_spectrum.h"
 
@@ -41,14 +41,24 @@ class PistonPaddle {
   /// Generating motion plus the absorption correction.
   PaddleMotion motion(Real t) const;
 
-  /// Active absorption (Schäffer & Klopman 2000, shallow-water form, as DualSPHysics's AWAS):
-  /// the reflected part of the elevation measured dx in front of the face, η_m − η_target, is
-  /// cancelled by a velocity correction ΔU = −sqrt(g/d)(η_m − η_target), applied when that part
-  /// reaches the face. η_m is low-pass filtered (time constant period/20) so that SPH noise does
-  /// not shake the paddle, and the correction stroke leaks back to zero over
-  /// absorption_drift_time, so the paddle does not drift.
+  /// Active absorption (Schäffer & Klopman 2000, per frequency; ActiveAbsorption): the reflected
+  /// part of the elevation measured dx in front of the face, η_m − η_target, with η_target taken
+  /// where the gauge is now (face_x + dx from the face's rest position: the gauge rides on the
+  /// moving face), is turned into a velocity correction by a filter fitted to linear theory over
+  /// the band the paddle generates (JONSWAP: the spectrum's frequency range; otherwise 0.5–3 / T),
+  /// which passes no level offset. Drift correction: the correction stroke X_c leaks back to zero
+  /// with time constant absorption_drift_time (default 10 periods) and is bounded by the travel
+  /// the case builder lays for absorption (paddle_travel), where it saturates.
   /// Call once per step with that step's dt (s).
-  void absorb(Real t, Real dt, Real eta_measured, Real dx);
+  void absorb(Real t, Real dt, Real eta_measured, Real dx, Real face_x = 0.0);
+
+  /// Correction stroke X_c now (m) and its bound (m, 0 before absorption starts).
+  Real correction_displacement() const { return correction_x_; }
+  Real correction_limit() const { return correction_limit_; }
+  /// Time (s) the correction spent held at its bound.
+  Real saturated_time() const { return saturated_time_; }
+  /// The absorber's filter (nullptr before the first absorb call).
+  const ActiveAbsorption* absorber() const { return absorber_ ? &*absorber_ : nullptr; }
 
   /// Time scale of the motion (s): T, Tp, the solitary wave's duration, or the file's length.
   Real period() const { return period_; }
@@ -73,10 +83,10 @@ class PistonPaddle {
   std::vector<Real> component_k_, component_stroke_;
   Real ramp_time_ = 0.0;
   // Absorption state.
-  Real eta_filtered_ = 0.0;
+  std::optional<ActiveAbsorption> absorber_;
+  Real absorber_dx_ = -1.0;
   Real correction_x_ = 0.0, correction_u_ = 0.0, correction_a_ = 0.0;
-  bool filter_started_ = false;
-  std::deque<std::pair<Real, Real>> history_;  // (t, reflected elevation) for the delay
+  Real correction_limit_ = 0.0, saturated_time_ = 0.0;
 };
 
 /// Where absorption measures the elevation, in front of the face (m): half a depth, as

@@ -36,7 +36,7 @@ void Simulation::move_paddle() {
   if (spec_.waves.absorption && state_.last_dt > 0.0) {
     const Real dx = absorption_gauge_offset(spec_.waves.depth, ctx_.kernel.support());
     paddle_eta_ = surface_height_at(p, ctx_, face + dx, still_level_ - spec_.waves.depth) - still_level_;
-    paddle_->absorb(t, state_.last_dt, paddle_eta_, dx);
+    paddle_->absorb(t, state_.last_dt, paddle_eta_, dx, paddle_now_.x);
   }
   paddle_now_ = paddle_->motion(t + 0.5 * state_.last_dt);
   const Vec2 shift(paddle_now_.x, 0.0), u(paddle_now_.u, 0.0), a(paddle_now_.a, 0.0);

@@ -114,21 +114,4 @@ TEST(WavePaddle, FileMotionInterpolatesSmoothly) {
   }
 }
 
-TEST(WavePaddle, AbsorptionCancelsAReflectedWave) {
-  // The elevation measured at the paddle is the target plus a reflected wave of the same height:
-  // the correction velocity must oppose it with −sqrt(g/d) η_R (after the filter has settled).
-  const WaveSpec w = regular(0.01, 1.0, 0.2);
-  PistonPaddle paddle(w, kG);
-  const Real dt = 1e-3;
-  Real worst = 0.0;
-  for (Real t = dt; t < 6.0; t += dt) {
-    const Real eta_r = 0.005 * std::cos(2 * kPi * t + 1.0);
-    paddle.absorb(t, dt, paddle.target_elevation(t, 0.0) + eta_r, 0.0);
-    if (t > 4.0) {
-      const Real du = paddle.motion(t).u - paddle.target(t).u;
-      worst = std::max(worst, std::abs(du + std::sqrt(kG / 0.2) * eta_r));
-    }
-  }
-  // The period/20 filter lags by about 2π/20 rad: a residual of about 30 % of the correction.
-  EXPECT_LT(worst, 0.35 * std::sqrt(kG / 0.2) * 0.005);
-}
+// Absorption (gain and delay per frequency, level offsets, the bound): active_absorption_test.cpp.
