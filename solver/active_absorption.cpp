@@ -21,9 +21,14 @@ Real sinc(Real x) { return std::abs(x) < 1e-8 ? 1.0 : std::sin(x) / x; }
 // interpolation within 3 % in amplitude there (both divided out at the peak anyway).
 constexpr Real kSamplesPerShortestPeriod = 12.0;
 // Time constant of the running mean in periods of f_lo. It stays in the response (a phase lead
-// atan(1/(ω τ_m)), 0.04 rad at f_lo, divided out at the peak). One stage, not two: a lead past
-// 90° (two stages below ω τ_m = 1) makes the face amplify what it should absorb (Kr > 1).
+// atan(1/(ω τ_m)), 0.04 rad at f_lo, divided out at the peak).
 constexpr Real kMeanPeriodsOfFlo = 4.0;
+// A second, slower running mean (kSlowMeanFactor τ_m) removes what the first leaves of a level
+// that falls steadily (β τ_m for a rate β, which would hold the paddle off its mean by
+// G β τ_m τ_drift). Trade-off: two stages lead by more than 90° below f ≈ 1/(2π τ_m) · 0.3, where
+// the face re-reflects a little more than it receives (Kr ≤ 1.15 at |ρ| ≈ 0.25); a flume's
+// longest seiche is there only if the flume is longer than about 5 τ_m sqrt(g d).
+constexpr Real kSlowMeanFactor = 5.0;
 // Taps of the irregular-wave filter, around the delay at the peak. Tried first: a long filter
 // fitted over the whole band; with the short delay the gauge gives, a causal filter cannot follow
 // ω/F and e^{−ikΔx} over a wide band without large errors and a phase past 90° out of band
@@ -48,6 +53,7 @@ ActiveAbsorption::ActiveAbsorption(const AbsorptionDesignSpec& spec) : spec_(spe
   tau_ = 1.0 / (kSamplesPerShortestPeriod * spec.f_hi);
   if (travel_min > 0.0) tau_ = std::min(tau_, travel_min / 3.0);
   alpha_ = 1.0 - std::exp(-tau_ / (kMeanPeriodsOfFlo / spec.f_lo));
+  alpha_slow_ = 1.0 - std::exp(-tau_ / (kSlowMeanFactor * kMeanPeriodsOfFlo / spec.f_lo));
   beta_ = 1.0 - std::exp(-tau_ * 2.0 * kPi * kLowPassOverPeak * spec.f_peak);
 
   // What the taps must do at f: ideal(f) / chain(f). Its delay at the peak, k Δx/ω less the
@@ -103,16 +109,16 @@ Complex ActiveAbsorption::ideal_response(Real f) const {
 }
 
 // x_n − m_n with m_n = m_{n−1} + α (x_n − m_{n−1}): 1 − α / (1 − (1 − α) e^{−iωτ}).
-Complex ActiveAbsorption::high_pass(Real f) const {
+Complex ActiveAbsorption::high_pass(Real f, Real alpha) const {
   const Complex z1 = std::exp(Complex(0.0, -2.0 * kPi * f * tau_));
-  return 1.0 - alpha_ / (1.0 - (1.0 - alpha_) * z1);
+  return 1.0 - alpha / (1.0 - (1.0 - alpha) * z1);
 }
 
 Complex ActiveAbsorption::chain_factor(Real f) const {
   const Real w = 2.0 * kPi * f;
   const Complex z1 = std::exp(Complex(0.0, -w * tau_));
   const Complex box = std::exp(Complex(0.0, -0.5 * w * tau_)) * sinc(0.5 * w * tau_);
-  const Complex hp = high_pass(f);
+  const Complex hp = high_pass(f, alpha_) * high_pass(f, alpha_slow_);
   const Complex low_pass = beta_ / (1.0 - (1.0 - beta_) * z1);
   const Real interpolation = sinc(0.5 * w * tau_) * sinc(0.5 * w * tau_);
   // The output of sample n is the velocity at (n + 1)τ: one interval of delay, e^{−iωτ}.
@@ -140,8 +146,9 @@ void ActiveAbsorption::add(Real t, Real dt, Real residual) {
       mean_started_ = true;
     } else {
       mean_ += alpha_ * (x - mean_);
+      mean_slow_ += alpha_slow_ * ((x - mean_) - mean_slow_);
     }
-    Real v = x - mean_;
+    Real v = (x - mean_) - mean_slow_;
     for (Real& stage : smooth_) v = stage += beta_ * (v - stage);
     head_ = (head_ + 1) % ring_.size();
     ring_[head_] = v;

@@ -28,9 +28,9 @@ struct AbsorptionDesignSpec {
 ///
 /// Signal chain, on a fixed grid of samples τ_s apart (a few hundred steps of the SPH):
 ///   1. the residual is box-averaged over each sample interval (anti-aliasing, SPH noise);
-///   2. a running mean (time constant 4/f_lo) is subtracted: a level offset (set-down, gauge bias,
-///      the level after water has gone over a crest) is not a reflected wave and must not move
-///      the paddle (a level falling steadily leaves a small constant, which the leak bounds);
+///   2. a running mean (time constant 4/f_lo) is subtracted, then a slower one (5×): a level offset
+///      (set-down, gauge bias) or a level falling steadily (water going over a crest) is not a
+///      reflected wave and must not move the paddle;
 ///   2b. a first-order low-pass at 2 f_peak, so that the face does not answer SPH noise and short
 ///      waves, for which the filter's phase is wrong (the loop through the gauge would ring);
 ///   3. a short causal FIR filter placed at the wave's travel time: for regular waves two taps,
@@ -59,17 +59,18 @@ class ActiveAbsorption {
 
  private:
   std::complex<Real> chain_factor(Real f) const;  // steps 1, 2 and 4
-  std::complex<Real> high_pass(Real f) const;     // one running-mean removal
+  std::complex<Real> high_pass(Real f, Real alpha) const;  // one running-mean removal
 
   AbsorptionDesignSpec spec_;
   Real tau_ = 0.0;      // s, sample interval
   Real alpha_ = 0.0;    // running-mean update weight per sample
   Real beta_ = 0.0;     // low-pass update weight per sample
+  Real alpha_slow_ = 0.0;  // the second, slower running mean
   std::vector<Real> h_;  // FIR taps, h_[j] multiplies the sample j intervals back
   // Run-time state.
   long next_sample_ = 1;   // index of the sample interval being accumulated: ((n−1)τ, nτ]
   Real accumulated_ = 0.0; // ∫ residual dt over the current interval
-  Real mean_ = 0.0;
+  Real mean_ = 0.0, mean_slow_ = 0.0;
   std::array<Real, 1> smooth_{};  // the low-pass stages (kLowPassStages)
   bool mean_started_ = false;
   std::vector<Real> ring_;  // high-passed samples, newest at ring_[head_]
