@@ -44,6 +44,13 @@ std::string column_symbol(const std::string& column) {
   return column;
 }
 
+std::string column_symbol(const std::string& probe, const std::string& column) {
+  std::string symbol = column_symbol(column);
+  if (!probe.empty() && symbol.size() > probe.size() + 1 && symbol.compare(0, probe.size() + 1, probe + " ") == 0)
+    symbol.erase(0, probe.size() + 1);
+  return symbol;
+}
+
 std::vector<std::string> probe_readouts(const std::vector<solver::ProbeReading>& readings) {
   std::vector<std::string> items;
   bool has_eta = false;
@@ -53,7 +60,8 @@ std::vector<std::string> probe_readouts(const std::vector<solver::ProbeReading>&
     if (first) has_eta = false;
     if (r.label == "eta") has_eta = true;
     if (r.label == "surface_y" && has_eta) continue;
-    std::string part = r.label.empty() ? std::string() : column_symbol(r.label) + " = ";
+    const std::string symbol = r.label.empty() ? std::string() : column_symbol(r.name, r.label);
+    std::string part = symbol.empty() ? std::string() : symbol + " = ";
     part += fmt::format("{:.3g}", r.value);
     if (!r.unit.empty()) part.append(" ").append(typeset_unit(r.unit));
     if (first) items.push_back(r.name.empty() ? part : r.name + ": " + part);

@@ -47,6 +47,10 @@ const std::map<std::string, Verb>& verbs() {
       {"field", {GuiActionKind::Field, Verb::Text, "field NAME (as output.field in a preset)"}},
       {"colormap", {GuiActionKind::Colormap, Verb::Text, "colormap viridis|cividis|turbo|diverging"}},
       {"range", {GuiActionKind::Range, Verb::TwoNumbersOrAuto, "range MIN MAX (MIN < MAX) or range auto"}},
+      {"style", {GuiActionKind::Style, Verb::Text, "style particles|fluid"}},
+      {"camera", {GuiActionKind::Camera, Verb::Text, "camera NAME (whole flume, structure, gate, a probe, follow PROBE)"}},
+      {"chart", {GuiActionKind::Chart, Verb::Text, "chart PROBE.COLUMN on|off"}},
+      {"scroll_panels", {GuiActionKind::ScrollPanels, Verb::Text, "scroll_panels top|bottom"}},
       {"play", {GuiActionKind::Play, Verb::None, "play"}},
       {"pause", {GuiActionKind::Pause, Verb::None, "pause"}},
       {"step", {GuiActionKind::Step, Verb::None, "step"}},
@@ -101,6 +105,13 @@ GuiScript parse_gui_script(const std::string& text, const std::string& file) {
         ok = !rest.empty();
         if (ok && verb.kind == GuiActionKind::Set) ok = rest.find('=') != std::string::npos && rest.front() != '=';
         if (ok && verb.kind == GuiActionKind::Scheme) ok = solver::value_of(solver::kSchemeNames, rest).has_value();
+        if (ok && verb.kind == GuiActionKind::Style) ok = rest == "particles" || rest == "fluid";
+        if (ok && verb.kind == GuiActionKind::ScrollPanels) ok = rest == "top" || rest == "bottom";
+        if (ok && verb.kind == GuiActionKind::Chart) {
+          const auto last = rest.find_last_of(" \t");
+          const std::string on = last == std::string::npos ? "" : rest.substr(last + 1);
+          ok = last != std::string::npos && (on == "on" || on == "off") && trim(rest.substr(0, last)).find('.') != std::string::npos;
+        }
         break;
       case Verb::Number:
         ok = parse_number(rest, a.a) && a.a >= 0.0 && (verb.kind != GuiActionKind::Dr0 || a.a > 0.0);
@@ -138,16 +149,25 @@ GuiScript parse_gui_script(const std::string& text, const std::string& file) {
   return script;
 }
 
-GuiScript read_gui_script(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) {
+GuiScript read_gui_script(const std::filesystem::path& file, std::size_t max_bytes) {
+  auto refused = [&](const std::string& expected, const std::string& found) {
     GuiScript s;
-    s.problems.push_back({file.string(), "", "a readable script file", "none (cannot open it)"});
+    s.problems.push_back({file.string(), "", expected, found});
     return s;
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) return refused("a readable script file", "a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return refused("a readable script file", "none (cannot open it)");
+  std::string text;
+  char chunk[1 << 16];
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes)
+      return refused("a script of at most " + std::to_string(max_bytes) + " bytes", "a larger file");
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_gui_script(text.str(), file.string());
+  if (in.bad()) return refused("a readable script file", "a read error");
+  return parse_gui_script(text, file.string());
 }
 
 }  // namespace overtop::app

@@ -9,6 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -36,14 +39,69 @@ Vec2 vec(const Point& p) { return Vec2(p[0], p[1]); }
 
 std::string point_text(const Point& p) {
   std::string text = "[";  // += rather than "[" + …: GCC 12 -Wrestrict false positive (bug 105329)
-  text += fmt::format("{}", p[0]);
+  text += fmt::format("{:.12g}", p[0]);  // 12 digits: no rounding noise (0.10500000000000001)
   text += ", ";
-  text += fmt::format("{}", p[1]);
+  text += fmt::format("{:.12g}", p[1]);
   return text + "]";
 }
 
 bool is_under(const std::string& pointer, const std::string& root) {
   return pointer == root || pointer.rfind(root + "/", 0) == 0;
+}
+
+// The pointers of problems already reported, to tell in O(log n) whether a later problem lies
+// at, under or above one of them (a preset with 1e5 bad points would otherwise take minutes).
+class ReportedPointers {
+ public:
+  explicit ReportedPointers(const std::vector<Problem>& problems) {
+    for (const Problem& p : problems) pointers_.insert(p.pointer);
+  }
+  bool covers(const std::string& path) const {
+    if (pointers_.count("")) return true;  // the whole document was refused
+    for (std::size_t cut = path.size(); cut != std::string::npos && cut > 0; cut = path.rfind('/', cut - 1))
+      if (pointers_.count(path.substr(0, cut))) return true;  // at or under a reported one
+    const auto below = pointers_.lower_bound(path + "/");
+    return below != pointers_.end() && below->rfind(path + "/", 0) == 0;  // above a reported one
+  }
+
+ private:
+  std::set<std::string> pointers_;
+};
+
+// The same problem at many elements of one array (every point of a polyline, say) is shown for
+// the first few elements and then counted, so the message stays readable and short.
+std::vector<Problem> collapse_repeats(std::vector<Problem> problems) {
+  constexpr std::size_t kShown = 5;
+  auto group_of = [](const Problem& p) -> std::optional<std::string> {
+    const std::size_t slash = p.pointer.rfind('/');
+    if (slash == std::string::npos || slash + 1 == p.pointer.size()) return std::nullopt;
+    if (!std::all_of(p.pointer.begin() + static_cast<std::ptrdiff_t>(slash) + 1, p.pointer.end(),
+                     [](unsigned char c) { return std::isdigit(c) != 0; }))
+      return std::nullopt;
+    return p.file + '\n' + p.pointer.substr(0, slash) + '\n' + p.expected;
+  };
+  std::map<std::string, std::size_t> total, seen;
+  for (const Problem& p : problems)
+    if (auto g = group_of(p)) ++total[*g];
+  std::vector<Problem> kept;
+  for (Problem& p : problems) {
+    const auto g = group_of(p);
+    if (!g || total[*g] <= kShown + 1) {
+      kept.push_back(std::move(p));
+      continue;
+    }
+    const std::size_t n = ++seen[*g];
+    if (n > kShown) continue;
+    const std::string array = p.pointer.substr(0, p.pointer.rfind('/'));
+    const std::string expected = p.expected;
+    const std::string file = p.file;
+    kept.push_back(std::move(p));
+    if (n == kShown)
+      kept.push_back({file, array, expected,
+                      fmt::format("the same at {} more elements of this array (the first {} are above)",
+                                  total[*g] - kShown, kShown)});
+  }
+  return kept;
 }
 
 // Problems the loader itself finds in a value it read (ranges that are not the solver's business).
@@ -125,6 +183,9 @@ void read_solver(JsonObject root, solver::SolverSpec& s) {
   JsonObject shifting = obj.object("shifting");
   s.shifting.enabled = shifting.boolean("enabled", s.shifting.enabled);
   s.shifting.coefficient = shifting.number("coefficient", s.shifting.coefficient);
+  JsonObject correction = obj.object("kernel_correction");
+  s.kernel_correction.enabled = correction.boolean("enabled", s.kernel_correction.enabled);
+  s.kernel_correction.min_determinant = correction.number("min_determinant", s.kernel_correction.min_determinant);
 }
 
 void read_physics(JsonObject root, solver::CaseSpec& spec) {
@@ -132,6 +193,8 @@ void read_physics(JsonObject root, solver::CaseSpec& spec) {
   JsonObject turbulence = root.object("turbulence");
   spec.turbulence.model = turbulence.choice("model", spec.turbulence.model, kTurbulenceNames);
   spec.turbulence.cs = turbulence.number("cs", spec.turbulence.cs);
+  spec.turbulence.wall_damping = turbulence.choice("wall_damping", spec.turbulence.wall_damping, kWallDampingNames);
+  spec.turbulence.van_driest_a = turbulence.number("van_driest_a", spec.turbulence.van_driest_a);
 
   SurfaceViscositySpec& sv = spec.surface_viscosity;
   JsonObject obj = root.object("surface_viscosity");
@@ -140,9 +203,22 @@ void read_physics(JsonObject root, solver::CaseSpec& spec) {
   sv.coefficient = obj.optional_number("coefficient");
   sv.reference_depth = obj.number("reference_depth", sv.reference_depth);
   sv.criterion = obj.choice("criterion", sv.criterion, kSurfaceCriterionNames);
-  Point ramp = obj.point("ramp", {sv.ramp_full, sv.ramp_none});
-  sv.ramp_full = ramp[0];
-  sv.ramp_none = ramp[1];
+  // "ramp_lattice" (issue 26) replaces the absolute "ramp"; then the resolved preset has no "ramp".
+  // null, as `--set surface_viscosity.ramp_lattice=null` gives, is the same as absent.
+  const bool lattice_off = obj.is_null("ramp_lattice");
+  if (const std::optional<Point> lattice = lattice_off ? std::nullopt : obj.optional_point("ramp_lattice")) {
+    if (obj.has("ramp")) {
+      obj.add_problem("ramp_lattice", "\"ramp\" or \"ramp_lattice\", not both", "both");
+      obj.point("ramp", {sv.ramp_full, sv.ramp_none});
+    }
+    sv.ramp_relative = true;
+    sv.ramp_lattice_full = (*lattice)[0];
+    sv.ramp_lattice_none = (*lattice)[1];
+  } else {
+    Point ramp = obj.point("ramp", {sv.ramp_full, sv.ramp_none});
+    sv.ramp_full = ramp[0];
+    sv.ramp_none = ramp[1];
+  }
   sv.divergence_threshold = obj.number("divergence_threshold", sv.divergence_threshold);
 
   JsonObject wave = root.object("initial_wave");
@@ -359,11 +435,21 @@ void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out)
                        fmt::format("{} s ({} at {} fps, {} s per video second)", duration, instants, out.fps,
                                    out.playback));
   }
-  for (const char* key : {"width", "height"}) {
-    int& size = std::string_view(key) == "width" ? out.width : out.height;
-    size = obj.integer(key, size);
-    // yuv420p halves the chroma planes, so H.264 needs even sizes.
-    need(obj, key, size >= 16 && size <= 7680 && size % 2 == 0, "an even integer in [16, 7680] (pixels)", size);
+  // `size` names a video size (HD 720p, full HD 1080p); `width` and `height` give any other.
+  if (obj.has("size")) {
+    const std::vector<std::pair<std::string, std::pair<int, int>>> sizes{{"720p", {1280, 720}}, {"1080p", {1920, 1080}}};
+    const auto [w, h] = obj.choice("size", std::pair{out.width, out.height}, sizes);
+    out.width = w;
+    out.height = h;
+    for (const char* key : {"width", "height"})
+      obj.forbid(key, "\"size\" gives the width and height; give either \"size\" or \"width\" and \"height\"");
+  } else {
+    for (const char* key : {"width", "height"}) {
+      int& size = std::string_view(key) == "width" ? out.width : out.height;
+      size = obj.integer(key, size);
+      // yuv420p halves the chroma planes, so H.264 needs even sizes.
+      need(obj, key, size >= 16 && size <= 7680 && size % 2 == 0, "an even integer in [16, 7680] (pixels)", size);
+    }
   }
   out.render.width = out.width;
   out.render.height = out.height;
@@ -385,7 +471,7 @@ void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out)
   }
   out.render.overlay = obj.boolean("overlay", out.render.overlay);
   out.render.style = obj.choice("style", out.render.style, render::kDrawStyleNames);
-  out.render.view = read_camera_view(obj, spec);
+  read_camera_view(obj, spec, out.render);
   out.title = obj.string("title", out.title);
   out.caption = obj.string("caption", first_clause(spec.description));
   // Charts name "<probe>.<column>", the columns its CSV has (the probe's own list, so the two
@@ -402,6 +488,9 @@ void read_output(JsonObject root, const solver::CaseSpec& spec, OutputSpec& out)
   out.video = obj.boolean("video", out.video);
   out.png = obj.boolean("png", out.png);
   out.vtk = obj.boolean("vtk", out.vtk);
+  out.checkpoint_every = obj.number("checkpoint_every", out.checkpoint_every);
+  need(obj, "checkpoint_every", out.checkpoint_every >= 0.0 && std::isfinite(out.checkpoint_every),
+       "a number >= 0 (simulated seconds between restart files; 0: only at Ctrl-C/SIGTERM)", out.checkpoint_every);
 }
 
 void read_preset(JsonObject root, const std::string& default_name, const std::filesystem::path& preset_dir,
@@ -534,14 +623,10 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
 
   // A value the reader already refused was replaced by its default; what check() says about
   // it (or about what contains it) would be noise.
-  auto already_reported = [&](const std::string& path) {
-    for (const Problem& p : reader.problems())
-      if (is_under(path, p.pointer) || is_under(p.pointer, path)) return true;
-    return false;
-  };
+  const ReportedPointers already_reported(reader.problems());
   std::vector<solver::SpecProblem> spec_problems = solver::check(preset.spec);
   for (const solver::SpecProblem& p : spec_problems)
-    if (!already_reported(p.path)) found.push_back({file, p.path, p.expected, p.found});
+    if (!already_reported.covers(p.path)) found.push_back({file, p.path, p.expected, p.found});
   if (spec_problems.empty())
     if (auto p = memory_problem(preset.spec, file)) found.push_back(*p);
 
@@ -549,6 +634,7 @@ LoadResult load_preset_text(std::string_view text, const std::string& file,
     for (std::size_t i = 0; i < override_roots.size(); ++i)
       if (is_under(p.pointer, override_roots[i])) p.file = root_flags[i];
   result.problems.insert(result.problems.end(), found.begin(), found.end());
+  result.problems = collapse_repeats(std::move(result.problems));
 
   if (result.problems.empty()) {
     result.warnings = std::move(window_warnings);

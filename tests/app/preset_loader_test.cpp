@@ -1,5 +1,6 @@
 // Preset loading: one test per class of bad input, each asserting the exact line the user sees.
 #include "app/preset/preset_loader.h"
+#include "tests/support/minimal_preset.h"
 
 #include <gtest/gtest.h>
 
@@ -23,13 +24,7 @@ std::string read_text(const fs::path& file) {
   return text.str();
 }
 
-// The minimal preset with `patch` merged in (RFC 7386: objects merge, arrays are replaced),
-// loaded as if it were cases/x.json.
-LoadResult load_patched(const json& patch, const std::vector<std::string>& sets = {}) {
-  json doc = json::parse(read_text(kData / "minimal.json"));
-  doc.merge_patch(patch);
-  return load_preset_text(doc.dump(2), "cases/x.json", sets);
-}
+using test::load_patched;
 
 std::string problems(const LoadResult& result) { return format_problems(result.problems); }
 
@@ -151,7 +146,8 @@ TEST(PresetLoader, EmptyFileIsASyntaxError) {
 
 TEST(PresetLoader, NumberTooLargeIsRefused) {
   EXPECT_EQ(problems(load_preset_text(R"({"dr0": 1e400})", "cases/x.json", {})),
-            "cases/x.json: expected valid JSON, found number overflow parsing '1e400'\n");
+            "cases/x.json: /dr0 (line 1, column 9): expected a number within a double's range (|x| <= 1.8e+308), "
+            "found 1e400\n");
 }
 
 TEST(PresetLoader, TopLevelMustBeAnObject) {
@@ -169,9 +165,9 @@ TEST(PresetLoader, UnknownKeySuggestsClosestKnownKey) {
 
 TEST(PresetLoader, UnknownKeyFarFromAnyListsTheKnownOnes) {
   EXPECT_EQ(problems(load_patched({{"output", {{"bitrate", 5}}}})),
-            "cases/x.json: /output/bitrate: expected a known key (one of \"fps\", \"playback\", \"width\", "
-            "\"height\", \"field\", \"colormap\", \"range\", \"overlay\", \"style\", \"view\", \"title\", "
-            "\"caption\", \"charts\", \"video\", \"png\", \"vtk\"), "
+            "cases/x.json: /output/bitrate: expected a known key (one of \"fps\", \"playback\", \"size\", "
+            "\"width\", \"height\", \"field\", \"colormap\", \"range\", \"overlay\", \"style\", \"view\", \"title\", "
+            "\"caption\", \"charts\", \"video\", \"png\", \"vtk\", \"checkpoint_every\"), "
             "found \"bitrate\"\n");
 }
 
