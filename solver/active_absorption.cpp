@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "coastal/linear_wave_theory.h"
+#include "piston_near_field.h"
 #include "piston_paddle.h"
 #include "wave_spectrum.h"
 
@@ -20,15 +21,19 @@ Real sinc(Real x) { return std::abs(x) < 1e-8 ? 1.0 : std::sin(x) / x; }
 // Samples per period of the highest frequency generated; 12 keeps the box average and the linear
 // interpolation within 3 % in amplitude there (both divided out at the peak anyway).
 constexpr Real kSamplesPerShortestPeriod = 12.0;
-// Time constant of the running mean in periods of f_lo. It stays in the response (a phase lead
-// atan(1/(ω τ_m)), 0.04 rad at f_lo, divided out at the peak).
-constexpr Real kMeanPeriodsOfFlo = 4.0;
+// Time constant of the running mean in periods of f_lo (τ_m = 0.6 s for Tp = 0.6 s). The paddle's
+// position is the integral of ΔU, so a level offset A moves it by about G A τ_m before the mean
+// catches up (G ≈ sqrt(g/d), 10 s⁻¹ at d = 0.1 m): 4 periods held a 2 mm offset at several mm and
+// saturated the correction; half a period keeps the mean position over 50 Tp at 0.2 mm
+// (tests/validation/active_absorption_validation_test.cpp). Its phase lead, 0.3 rad at fp, is
+// divided out at the peak (regular waves) or fitted over the band (JONSWAP).
+constexpr Real kMeanPeriodsOfFlo = 0.5;
 // A second, slower running mean (kSlowMeanFactor τ_m) removes what the first leaves of a level
 // that falls steadily (β τ_m for a rate β, which would hold the paddle off its mean by
-// G β τ_m τ_drift). Trade-off: two stages lead by more than 90° below f ≈ 1/(2π τ_m) · 0.3, where
-// the face re-reflects a little more than it receives (Kr ≤ 1.15 at |ρ| ≈ 0.25); a flume's
-// longest seiche is there only if the flume is longer than about 5 τ_m sqrt(g d).
-constexpr Real kSlowMeanFactor = 5.0;
+// G β τ_m τ_drift), and makes the position's response to a level step return to zero. Below
+// f ≈ 1/(2π τ_m) the two stages lead by more than 90°: there the face reflects as much as a
+// wall, or a little more (passive above 0.5 f_lo).
+constexpr Real kSlowMeanFactor = 2.0;
 // Taps of the irregular-wave filter, around the delay at the peak. Tried first: a long filter
 // fitted over the whole band; with the short delay the gauge gives, a causal filter cannot follow
 // ω/F and e^{−ikΔx} over a wide band without large errors and a phase past 90° out of band
@@ -105,7 +110,12 @@ Complex ActiveAbsorption::ideal_response(Real f) const {
   const Real k = coastal::wave_number(w, spec_.depth, spec_.g);
   // F → 2 in deep water; past kd = 20 cosh and sinh overflow to inf/inf.
   const Real transfer = k * spec_.depth > 20.0 ? 2.0 : piston_height_to_stroke(k * spec_.depth);
-  return -(w / transfer) * std::exp(Complex(0.0, -k * spec_.gauge_offset));
+  // The gauge reads the face's own correction wave too: C e^{−ikΔx} travelling out plus its near
+  // field −iεC (C = (F/ω) ΔU; piston_near_field), and the incoming wave R with its reflection
+  // off the face, R (e^{ikΔx} + e^{−ikΔx}). C = −R then needs ΔU = −(ω/F) r / (e^{ikΔx} + iε)
+  // for the residual r; with ε = 0 this is the wave's travel e^{−ikΔx} to the face.
+  const Real eps = piston_near_field(w, spec_.depth, spec_.gauge_offset, spec_.g);
+  return -(w / transfer) / (std::exp(Complex(0.0, k * spec_.gauge_offset)) + Complex(0.0, eps));
 }
 
 // x_n − m_n with m_n = m_{n−1} + α (x_n − m_{n−1}): 1 − α / (1 − (1 − α) e^{−iωτ}).
@@ -166,6 +176,45 @@ Real ActiveAbsorption::velocity(Real t) const {
   if (samples_ == 0) return 0.0;
   const Real t_prev = (next_sample_ - 1) * tau_;  // where y_prev_ applies; y_last_ one τ later
   return y_prev_ + (y_last_ - y_prev_) * std::clamp((t - t_prev) / tau_, 0.0, 1.0);
+}
+
+void ActiveAbsorption::save_state(StateWriter& w) const {
+  w.put_tag("ABSF");
+  w.put<std::uint64_t>(h_.size());
+  w.put(tau_);
+  w.put(next_sample_);
+  w.put(accumulated_);
+  w.put(mean_);
+  w.put(mean_slow_);
+  w.put(smooth_);
+  w.put(mean_started_);
+  w.put_vector(ring_);
+  w.put<std::uint64_t>(head_);
+  w.put(samples_);
+  w.put(y_prev_);
+  w.put(y_last_);
+}
+
+void ActiveAbsorption::restore_state(StateReader& r) {
+  r.expect_tag("ABSF", "absorption filter");
+  // The design is rebuilt from the preset, not read: a file whose filter has another length or
+  // sample interval was made by another design.
+  if (r.get<std::uint64_t>() != h_.size() || r.get<Real>() != tau_)
+    r.fail("an absorption filter of another design (taps or sample interval)");
+  r.get(next_sample_);
+  r.get(accumulated_);
+  r.get(mean_);
+  r.get(mean_slow_);
+  r.get(smooth_);
+  r.get(mean_started_);
+  r.get_vector(ring_);
+  if (ring_.size() != h_.size()) r.fail("an absorption delay line of another length");
+  const auto head = r.get<std::uint64_t>();
+  if (!ring_.empty() && head >= ring_.size()) r.fail("an absorption delay line position past its end");
+  head_ = static_cast<std::size_t>(head);
+  r.get(samples_);
+  r.get(y_prev_);
+  r.get(y_last_);
 }
 
 }  // namespace overtop::solver

@@ -7,6 +7,7 @@
 #include <complex>
 #include <vector>
 
+#include "state_archive.h"
 #include "types.h"
 
 namespace overtop::solver {
@@ -55,6 +56,11 @@ class ActiveAbsorption {
   std::complex<Real> designed_response(Real f) const;
 
   Real sample_interval() const { return tau_; }
+
+  /// The run-time state (samples, running means, delay line): what add() carries between steps.
+  /// restore_state expects an absorber built from the same design.
+  void save_state(StateWriter& w) const;
+  void restore_state(StateReader& r);
   int taps() const { return static_cast<int>(h_.size()); }
 
  private:

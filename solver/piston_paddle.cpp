@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "coastal/linear_wave_theory.h"
+#include "piston_near_field.h"
 #include "probes/wave_gauge.h"
 
 namespace overtop::solver {
@@ -202,6 +203,40 @@ Real PistonPaddle::target_elevation(Real t, Real dx) const {
   return 0.0;
 }
 
+Real PistonPaddle::target_near_field(Real t, Real from_face) const {
+  const Real local = t - spec_.start_time;
+  if (local <= 0.0) return 0.0;
+  Real dr, ddr;
+  switch (spec_.type) {
+    case WaveType::Regular: {
+      if (near_field_at_ != from_face) {
+        near_field_ = {piston_near_field(omega_, spec_.depth, from_face, g_) * piston_height_to_stroke(k_ * spec_.depth)};
+        near_field_at_ = from_face;
+      }
+      return near_field_[0] * regular(local).x;
+    }
+    case WaveType::Jonswap: {
+      if (near_field_at_ != from_face) {
+        near_field_.clear();
+        for (std::size_t n = 0; n < components_.size(); ++n)
+          near_field_.push_back(piston_near_field(2.0 * kPi * components_[n].frequency, spec_.depth, from_face, g_) *
+                                piston_height_to_stroke(component_k_[n] * spec_.depth));
+        near_field_at_ = from_face;
+      }
+      Real eta = 0.0;
+      for (std::size_t n = 0; n < components_.size(); ++n)
+        eta += near_field_[n] * 0.5 * component_stroke_[n] *
+               std::sin(2.0 * kPi * components_[n].frequency * local + components_[n].phase);
+      return ramp(local, dr, ddr) * eta;
+    }
+    case WaveType::Solitary:
+    case WaveType::File:
+    case WaveType::None:
+      break;
+  }
+  return 0.0;
+}
+
 PaddleMotion PistonPaddle::motion(Real t) const {
   PaddleMotion m = target(t);
   m.x += correction_x_;
@@ -210,36 +245,41 @@ PaddleMotion PistonPaddle::motion(Real t) const {
   return m;
 }
 
-Real absorption_gauge_offset(Real depth, Real support) { return std::max(0.5 * depth, support); }
+Real absorption_gauge_offset(Real /*depth*/, Real support) { return support; }
+
+void PistonPaddle::build_absorber(Real dx) {
+  AbsorptionDesignSpec design;
+  design.depth = spec_.depth;
+  design.g = g_;
+  design.gauge_offset = dx;
+  const Real f0 = 1.0 / period_;
+  if (spec_.type == WaveType::Jonswap) {
+    design.f_lo = spec_.f_min_over_fp * f0;
+    design.f_hi = spec_.f_max_over_fp * f0;
+    design.f_peak = f0;
+    design.gamma = spec_.gamma;
+  } else {
+    design.f_lo = 0.5 * f0;
+    design.f_hi = 3.0 * f0;
+    if (spec_.type == WaveType::Regular) design.f_peak = f0;
+  }
+  absorber_.emplace(design);
+  absorber_dx_ = dx;
+  WaveSpec generating = spec_;
+  generating.absorption = false;
+  const PaddleTravel travel = paddle_travel(generating, g_);
+  // JONSWAP has no one stroke: its largest excursion range stands for it.
+  const Real stroke = stroke_ > 0.0 ? stroke_ : travel.back + travel.forward;
+  correction_limit_ = std::max(travel.back, travel.forward) + 0.5 * stroke;
+}
 
 void PistonPaddle::absorb(Real t, Real dt, Real eta_measured, Real dx, Real face_x) {
   if (!(dt > 0.0)) return;
-  if (!absorber_ || dx != absorber_dx_) {
-    AbsorptionDesignSpec design;
-    design.depth = spec_.depth;
-    design.g = g_;
-    design.gauge_offset = dx;
-    const Real f0 = 1.0 / period_;
-    if (spec_.type == WaveType::Jonswap) {
-      design.f_lo = spec_.f_min_over_fp * f0;
-      design.f_hi = spec_.f_max_over_fp * f0;
-      design.f_peak = f0;
-      design.gamma = spec_.gamma;
-    } else {
-      design.f_lo = 0.5 * f0;
-      design.f_hi = 3.0 * f0;
-      if (spec_.type == WaveType::Regular) design.f_peak = f0;
-    }
-    absorber_.emplace(design);
-    absorber_dx_ = dx;
-    WaveSpec generating = spec_;
-    generating.absorption = false;
-    const PaddleTravel travel = paddle_travel(generating, g_);
-    correction_limit_ = std::max(travel.back, travel.forward) + 0.5 * stroke_;
-  }
+  if (!absorber_ || dx != absorber_dx_) build_absorber(dx);
   // The gauge is dx in front of the face, which is face_x from its rest position: the target
   // elevation there, not at rest + dx (a phase error of k·X that would read as a reflection).
-  const Real reflected = eta_measured - target_elevation(t, face_x + dx);
+  // Close to the face the target's near field is part of what the gauge reads, too.
+  const Real reflected = eta_measured - target_elevation(t, face_x + dx) - target_near_field(t, dx);
   absorber_->add(t, dt, reflected);
   const Real drift_time = spec_.absorption_drift_time > 0.0 ? spec_.absorption_drift_time : 10.0 * period_;
   // The velocity for the coming step (the paddle is moved to its state at t + dt/2), plus the
@@ -291,7 +331,8 @@ PaddleTravel paddle_travel(const WaveSpec& spec, Real g) {
       break;
   }
   if (spec.absorption) {
-    const Real extra = std::max(travel.back, travel.forward) + 0.5 * paddle.stroke();
+    const Real stroke = paddle.stroke() > 0.0 ? paddle.stroke() : travel.back + travel.forward;  // JONSWAP: its range
+    const Real extra = std::max(travel.back, travel.forward) + 0.5 * stroke;
     travel.back += extra;
     travel.forward += extra;
   }
@@ -311,31 +352,36 @@ WallSpec paddle_wall(const CaseSpec& spec) {
 
 void PistonPaddle::save_state(StateWriter& w) const {
   w.put_tag("PADL");
-  w.put(eta_filtered_);
   w.put(correction_x_);
   w.put(correction_u_);
   w.put(correction_a_);
-  w.put(filter_started_);
-  w.put<std::uint64_t>(history_.size());
-  for (const auto& [t, eta] : history_) {
-    w.put(t);
-    w.put(eta);
+  w.put(correction_limit_);
+  w.put(saturated_time_);
+  w.put(absorber_.has_value());
+  if (absorber_) {
+    w.put(absorber_dx_);
+    absorber_->save_state(w);
   }
 }
 
 void PistonPaddle::restore_state(StateReader& r) {
   r.expect_tag("PADL", "paddle absorption");
-  r.get(eta_filtered_);
   r.get(correction_x_);
   r.get(correction_u_);
   r.get(correction_a_);
-  r.get(filter_started_);
-  const auto n = r.get<std::uint64_t>();
-  if (n > (1u << 28)) r.fail("an absorption history longer than any run keeps");
-  history_.clear();
-  for (std::uint64_t k = 0; k < n; ++k) {
-    const Real t = r.get<Real>();
-    history_.emplace_back(t, r.get<Real>());
+  r.get(correction_limit_);
+  r.get(saturated_time_);
+  if (r.get<bool>()) {
+    // The filter's design comes from the preset and the gauge offset; only its state is read.
+    const Real dx = r.get<Real>();
+    if (!(dx > 0.0)) r.fail("an absorption gauge offset that is not positive");
+    const Real limit = correction_limit_;
+    build_absorber(dx);
+    correction_limit_ = limit;
+    absorber_->restore_state(r);
+  } else {
+    absorber_.reset();
+    absorber_dx_ = -1.0;
   }
 }
 

@@ -39,6 +39,9 @@ class PistonPaddle {
   PaddleMotion target(Real t) const;
   /// Incident elevation (m) that the target motion sends past x = face + dx at time t.
   Real target_elevation(Real t, Real dx) const;
+  /// The target motion's near field (evanescent modes, piston_near_field) `from_face` in front
+  /// of the face at time t (m); regular and JONSWAP waves, 0 otherwise.
+  Real target_near_field(Real t, Real from_face) const;
   /// Generating motion plus the absorption correction.
   PaddleMotion motion(Real t) const;
 
@@ -77,6 +80,7 @@ class PistonPaddle {
   PaddleMotion jonswap(Real t) const;
   PaddleMotion from_file(Real t) const;
   Real ramp(Real t, Real& dr, Real& ddr) const;
+  void build_absorber(Real dx);  // the filter for a gauge dx in front of the face, and the bound
 
   WaveSpec spec_;
   Real g_;
@@ -87,6 +91,8 @@ class PistonPaddle {
   std::vector<WaveComponent> components_;  // JONSWAP
   std::vector<Real> component_k_, component_stroke_;
   Real ramp_time_ = 0.0;
+  mutable std::vector<Real> near_field_;  // ε F per component (regular: one) at near_field_at_
+  mutable Real near_field_at_ = -1.0;
   // Absorption state.
   std::optional<ActiveAbsorption> absorber_;
   Real absorber_dx_ = -1.0;
@@ -94,9 +100,13 @@ class PistonPaddle {
   Real correction_limit_ = 0.0, saturated_time_ = 0.0;
 };
 
-/// Where absorption measures the elevation, in front of the face (m): half a depth, as
-/// DualSPHysics's AWAS gauge, and at least one kernel support, so that the paddle's own
-/// particles above the water do not enter the gauge's kernel sum.
+/// Where absorption measures the elevation, in front of the face (m): one kernel support, as
+/// close to the face as the kernel sum allows (the paddle's particles above the water do not
+/// enter it; WaveGauge). Classic absorbers measure on the face (Schäffer & Klopman 2000): with the
+/// gauge Δx out, the loop through it (the face's own wave is measured too) turns singular where
+/// kΔx + ε ≈ π/2, which half a depth out (DualSPHysics's AWAS gauge, this project's earlier
+/// choice) falls at 2–3 fp for kd ≈ 1 and made the flume ring; one support out (0.13 d at
+/// d/dr0 = 20, h = 1.3 dr0) it is past the band. `depth` is kept for the callers.
 Real absorption_gauge_offset(Real depth, Real support);
 
 /// Travel range of the face for a spec (with absorption, twice the target's, since a fully

@@ -13,7 +13,7 @@
 namespace overtop::solver {
 
 /// Bumped whenever what any save_state writes changes: an older file is then refused.
-inline constexpr std::uint32_t kRestartFormatVersion = 1;
+inline constexpr std::uint32_t kRestartFormatVersion = 2;  // 2: the absorber's filter state (issue 25)
 
 struct RestartContents {
   std::uint64_t case_hash = 0;
