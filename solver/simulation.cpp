@@ -4,6 +4,7 @@
 
 #include "case_builder.h"
 #include "damping_zone.h"
+#include "probes/overtopping_gate.h"
 #include "probes/wave_gauge.h"
 #include "restart_file.h"
 #include "sps_turbulence.h"
@@ -27,6 +28,15 @@ Simulation::Simulation(const CaseSpec& spec)
     paddle_rest_.assign(p.size(), Vec2::Zero());
     for (std::size_t i = 0; i < p.size(); ++i)
       if (p.kind[i] == ParticleKind::Paddle) paddle_rest_[static_cast<std::size_t>(p.id[i])] = p.position[i];
+  }
+  if (spec.return_pump.enabled) {
+    Real gate_x = spec.structure ? crest_landward_edge(*spec.structure)[0] : spec.domain.max[0];
+    for (const auto& probe : probes_)
+      if (const auto* gate = dynamic_cast<const OvertoppingGate*>(probe.get())) {
+        gate_x = gate->x();
+        break;
+      }
+    pump_ = std::make_unique<ReturnPump>(spec, ctx_, gate_x);
   }
 }
 
@@ -73,6 +83,13 @@ StepReport Simulation::step_stages() {
   if (!report.ok()) return report;
   profile_.time(Stage::Probes, [&] {
     for (auto& probe : probes_) probe->observe(state_);
+    // After the gates have seen this step's crossings: what reached the basin goes back.
+    if (pump_) {
+      const std::vector<Index> moved = pump_->run(state_.particles, ctx_);
+      if (!moved.empty())
+        for (auto& probe : probes_)
+          if (auto* gate = dynamic_cast<OvertoppingGate*>(probe.get())) gate->returned(moved);
+    }
   });
   StepReport checked = profile_.time(Stage::IntegrityCheck, [&] { return integrity_->check(state_); });
   if (!checked.ok()) return checked;
@@ -187,6 +204,8 @@ std::string Simulation::save_state() const {
   }
   w.put<std::uint64_t>(probes_.size());
   for (const auto& probe : probes_) probe->save_state(w);
+  w.put(pump_ != nullptr);
+  if (pump_) pump_->save_state(w);
   w.put(first_dt_);
   w.put(profile_);
   w.put_tag("END.");
@@ -220,6 +239,8 @@ void Simulation::restore_state(std::string_view bytes) {
   }
   if (r.get<std::uint64_t>() != probes_.size()) r.fail("another number of probes than the case has");
   for (auto& probe : probes_) probe->restore_state(r);
+  if (r.get<bool>() != (pump_ != nullptr)) r.fail("a return pump where the case has none, or none where it has one");
+  if (pump_) pump_->restore_state(r);
   r.get(first_dt_);
   r.get(profile_);
   r.expect_tag("END.", "end of simulation state");

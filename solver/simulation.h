@@ -9,6 +9,7 @@
 #include "integrity_check.h"
 #include "piston_paddle.h"
 #include "probes/probe.h"
+#include "return_pump.h"
 #include "scheme.h"
 #include "snapshot.h"
 #include "sph_context.h"
@@ -53,6 +54,9 @@ class Simulation {
   /// Elevation (m) last measured in front of the paddle for absorption (0 when off).
   Real paddle_gauge_elevation() const { return paddle_eta_; }
 
+  /// The return pump (ReturnPumpSpec), or null when the case has none.
+  const ReturnPump* return_pump() const { return pump_.get(); }
+
   const std::vector<std::unique_ptr<Probe>>& probes() const { return probes_; }
   // One row per probe, in probes() order.
   std::vector<std::vector<Real>> sample_probes();
@@ -96,6 +100,7 @@ class Simulation {
   Real paddle_eta_ = 0.0;
   Real first_dt_ = 0.0;  // the first step's dt, which sets the integrity check's dt floor
   Real still_level_ = 0.0;
+  std::unique_ptr<ReturnPump> pump_;
 };
 
 }  // namespace overtop::solver

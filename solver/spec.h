@@ -156,6 +156,16 @@ struct DampingZoneSpec {
   Real strength = 10.0;           // 1/s, relaxation rate at to_x
 };
 
+// Return pump (issue 25): water that has gone over the crest into the collection basin is put
+// back into the flume, as a laboratory's pump returns it, so that the still water level holds
+// while the structure overtops. Each step, fluid that has fallen into the basin (landward of the
+// gate by a kernel support and a support below the crest) is moved, a particle at a time per
+// slot dr0 wide, onto the free surface over [x_from, x_to] (ReturnPump).
+struct ReturnPumpSpec {
+  bool enabled = false;
+  Real x_from = 0.0, x_to = 0.0;  // m; both 0: paddle_x + d/2 to paddle_x + 3d/2
+};
+
 // Incident/reflected separation (Mansard & Funke 1980) from three wave gauges, over
 // [from_t, duration], written to summary.json.
 struct ReflectionAnalysisSpec {
@@ -207,6 +217,7 @@ struct CaseSpec {
   DampingZoneSpec damping_zone;
   ReflectionAnalysisSpec reflection;
   std::optional<StructureSpec> structure;
+  ReturnPumpSpec return_pump;
   // Initial free-surface deflection for sloshing tests: η(x) = amplitude·cos(k (x − x0)).
   Real initial_wave_amplitude = 0.0;
   Real initial_wave_length = 0.0;

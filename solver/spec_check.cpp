@@ -224,6 +224,7 @@ class Checker {
     check_probes(domain_ok);
     check_waves(domain_ok);
     check_damping_zone(domain_ok);
+    check_return_pump();
     check_reflection();
     return std::move(problems_);
   }
@@ -735,6 +736,19 @@ class Checker {
       if (x < spec_.domain.min.x() || x > spec_.domain.max.x())
         add(key, "an x inside the domain [" + fmt::format("{}", spec_.domain.min.x()) + ", " + fmt::format("{}", spec_.domain.max.x()) + "] (m)",
             fmt::format("{}", x));
+  }
+
+  // The return pump's zone must lie in the water between the paddle and the structure's toe,
+  // where what lands there joins the flume's water (not on the beach, the crest or the basin).
+  void check_return_pump() {
+    const ReturnPumpSpec& pump = spec_.return_pump;
+    if (!pump.enabled || !spec_.structure || (pump.x_from == 0.0 && pump.x_to == 0.0)) return;
+    const Real lo = spec_.waves.type != WaveType::None ? spec_.waves.paddle_x : spec_.domain.min.x();
+    const Real hi = spec_.structure->toe_x;
+    if (pump.x_from < lo || pump.x_to > hi || !(pump.x_from < pump.x_to))
+      add("/return_pump/x",
+          fmt::format("[from, to] within the water between the paddle (x = {}) and the structure's toe (x = {}) (m)", lo, hi),
+          fmt::format("[{}, {}]", pump.x_from, pump.x_to));
   }
 
   void check_reflection() {

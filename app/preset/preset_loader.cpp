@@ -404,6 +404,25 @@ void read_structure(JsonObject root, solver::CaseSpec& spec) {
   spec.structure = s;
 }
 
+// Issue 25 `return_pump`: on by default in a case that measures overtopping into a basin (a
+// structure and an overtopping_gate), so that the still water level holds; off otherwise.
+void read_return_pump(JsonObject root, solver::CaseSpec& spec) {
+  bool gate = false;
+  for (const solver::ProbeSpec& p : spec.probes) gate = gate || p.type == solver::ProbeType::OvertoppingGate;
+  const bool overtopping = gate && spec.structure && spec.structure->basin_length > 0.0;
+  JsonObject obj = root.object("return_pump");
+  solver::ReturnPumpSpec& pump = spec.return_pump;
+  pump.enabled = obj.boolean("enabled", overtopping);
+  const Point zone = obj.point("x", {pump.x_from, pump.x_to});
+  pump.x_from = zone[0];
+  pump.x_to = zone[1];
+  if (obj.has("x") && !(zone[1] - zone[0] >= spec.dr0))
+    obj.add_problem("x", "[from, to] with to - from at least dr0 (m, where the returned water lands)",
+                    fmt::format("[{}, {}]", zone[0], zone[1]));
+  if (pump.enabled && !spec.structure)
+    obj.add_problem("enabled", "false, or a \"structure\" whose collection basin the pump empties", "true");
+}
+
 // The description's first clause (up to "; " or the end of its first sentence): what a caption
 // under a frame has room for.
 std::string first_clause(const std::string& text) {
@@ -511,6 +530,7 @@ void read_preset(JsonObject root, const std::string& default_name, const std::fi
   read_physics(root, spec);
   read_probes(root, preset_dir, spec, preset.references);
   read_waves(root, preset_dir, spec);
+  read_return_pump(root, spec);
   read_output(root, spec, preset.output);
   read_overtopping_formulas(root, preset.formulas);
 }

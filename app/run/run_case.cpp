@@ -151,6 +151,17 @@ void CaseRun::write_summary(int frames, double wall) const {
       spec, recorder_->gate_records(), metrics, state.time, preset_.formulas.weggel);
   if (!overtopping.empty()) {
     summary["overtopping"] = overtopping_json(overtopping.front());
+    // Issue 25: the level at the toe and the paddle's drift over the report's window, and what
+    // the return pump put back (null where the case has no toe gauge, paddle or pump).
+    nlohmann::json& ot = summary["overtopping"];
+    const double from = overtopping.front().window_start, to = overtopping.front().window_end;
+    const auto toe = recorder_->toe_mean_level(from, to);
+    const auto paddle = recorder_->paddle_mean_position(from, to);
+    ot["toe_level_gauge"] = recorder_->toe_gauge().empty() ? nlohmann::json(nullptr) : nlohmann::json(recorder_->toe_gauge());
+    ot["toe_mean_level_m"] = toe ? nlohmann::json(*toe) : nlohmann::json(nullptr);
+    ot["paddle_mean_position_m"] = paddle ? nlohmann::json(*paddle) : nlohmann::json(nullptr);
+    ot["return_pump"] = sim_->return_pump() != nullptr;
+    ot["returned_volume_m3_per_m"] = sim_->return_pump() ? sim_->return_pump()->returned_volume() : 0.0;
     if (overtopping.size() > 1) {
       nlohmann::json all = nlohmann::json::array();
       for (const OvertoppingReport& r : overtopping) all.push_back(overtopping_json(r));

@@ -77,7 +77,46 @@ RunRecorder::RunRecorder(const fs::path& run_dir, const solver::Simulation& sim,
             r.x = ps.x;
             reflection_records_.push_back(r);
           }
+  // The toe gauge: the wave gauge nearest the structure's toe on its seaward side.
+  if (spec.structure) {
+    double best = -1e300;
+    for (std::size_t k = 0; k < sim.probes().size(); ++k)
+      for (const solver::ProbeSpec& ps : spec.probes)
+        if (ps.name == sim.probes()[k]->name() && ps.type == solver::ProbeType::WaveGauge &&
+            ps.x <= spec.structure->toe_x && ps.x > best) {
+          best = ps.x;
+          toe_probe_ = k;
+          toe_gauge_ = ps.name;
+        }
+  }
+  has_paddle_ = sim.paddle() != nullptr;
   if (resume) restore_accumulators(*resume);
+}
+
+namespace {
+
+std::optional<double> mean_between(const std::vector<double>& t, const std::vector<double>& v, double from, double to) {
+  double sum = 0.0;
+  long n = 0;
+  for (std::size_t i = 0; i < t.size() && i < v.size(); ++i)
+    if (t[i] >= from && t[i] <= to) {
+      sum += v[i];
+      ++n;
+    }
+  if (n == 0) return std::nullopt;
+  return sum / static_cast<double>(n);
+}
+
+}  // namespace
+
+std::optional<double> RunRecorder::toe_mean_level(double from, double to) const {
+  if (!toe_probe_) return std::nullopt;
+  return mean_between(toe_record_.t, toe_record_.eta, from, to);
+}
+
+std::optional<double> RunRecorder::paddle_mean_position(double from, double to) const {
+  if (!has_paddle_) return std::nullopt;
+  return mean_between(paddle_t_, paddle_x_, from, to);
 }
 
 void RunRecorder::save_state(solver::StateWriter& w) const {
@@ -107,6 +146,11 @@ void RunRecorder::save_state(solver::StateWriter& w) const {
   }
   w.put(breaking_ != nullptr);
   if (breaking_) breaking_->save_state(w);
+  w.put_tag("TOEP");
+  w.put_vector(toe_record_.t);
+  w.put_vector(toe_record_.eta);
+  w.put_vector(paddle_t_);
+  w.put_vector(paddle_x_);
 }
 
 void RunRecorder::restore_accumulators(solver::StateReader& r) {
@@ -130,6 +174,11 @@ void RunRecorder::restore_accumulators(solver::StateReader& r) {
   }
   if (r.get<bool>() != (breaking_ != nullptr)) r.fail("a breaking detector where the case has none");
   if (breaking_) breaking_->restore_state(r);
+  r.expect_tag("TOEP", "toe level and paddle series");
+  r.get_vector(toe_record_.t);
+  r.get_vector(toe_record_.eta);
+  r.get_vector(paddle_t_);
+  r.get_vector(paddle_x_);
 }
 
 std::vector<solver::ProbeReading> RunRecorder::record(solver::Simulation& sim, const solver::StepReport& last) {
@@ -158,6 +207,14 @@ std::vector<solver::ProbeReading> RunRecorder::record(solver::Simulation& sim, c
       gate_records_[g].t.push_back(t);
       gate_records_[g].volume.push_back(row[gate_columns_[g]]);
     }
+  }
+  if (toe_probe_ && !rows[*toe_probe_].empty()) {
+    toe_record_.t.push_back(t);
+    toe_record_.eta.push_back(rows[*toe_probe_][0]);
+  }
+  if (has_paddle_) {
+    paddle_t_.push_back(t);
+    paddle_x_.push_back(sim.paddle_displacement());
   }
   end_time_ = t;
   if (breaking_) breaking_->observe(sim.state(), sim.context());

@@ -4,6 +4,8 @@
 // the window the preset states, for summary.json.
 #include <filesystem>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -34,6 +36,13 @@ class RunRecorder {
   nlohmann::json metrics() const;
   // Each overtopping_gate's cumulative volume at every output instant, for the overtopping report.
   const std::vector<GateRecord>& gate_records() const { return gate_records_; }
+  /// Issue 25: the mean elevation at the toe gauge (the wave gauge nearest the structure's toe on
+  /// its seaward side; nullopt without one) and the paddle's mean displacement from rest (nullopt
+  /// without a paddle), over the output instants in [from, to] (s).
+  std::optional<double> toe_mean_level(double from, double to) const;
+  std::optional<double> paddle_mean_position(double from, double to) const;
+  /// The toe gauge's name ("" without one).
+  const std::string& toe_gauge() const { return toe_gauge_; }
 
  private:
   struct Average {
@@ -63,6 +72,12 @@ class RunRecorder {
   std::vector<std::size_t> gate_probes_, gate_columns_;
   std::vector<GateRecord> gate_records_;
   double wave_depth_ = 0.0, wave_period_ = 0.0, gravity_ = 9.81, end_time_ = 0.0;
+  // Issue 25: the toe gauge's and the paddle's series at the output instants.
+  std::string toe_gauge_;
+  std::optional<std::size_t> toe_probe_;
+  coastal::GaugeRecord toe_record_;
+  std::vector<double> paddle_t_, paddle_x_;
+  bool has_paddle_ = false;
 };
 
 }  // namespace overtop::app

@@ -20,6 +20,7 @@ void OvertoppingGate::observe(const State& state) {
       side_.resize(id + 1, -1);
       start_side_.resize(id + 1, -1);
       credited_.resize(id + 1, 0.0);
+      banked_.resize(id + 1, 0.0);
     }
     const signed char now = p.position[i][0] > x_ ? 1 : 0;
     if (side_[id] < 0) {
@@ -36,8 +37,18 @@ void OvertoppingGate::observe(const State& state) {
 
 Real OvertoppingGate::volume() const {
   Real total = 0.0;
-  for (Real c : credited_) total += c;
+  for (std::size_t id = 0; id < credited_.size(); ++id) total += credited_[id] + banked_[id];
   return total;
+}
+
+void OvertoppingGate::returned(const std::vector<Index>& ids) {
+  for (Index raw : ids) {
+    const std::size_t id = static_cast<std::size_t>(raw);
+    if (id >= side_.size()) continue;
+    banked_[id] += credited_[id];
+    credited_[id] = 0.0;
+    side_[id] = start_side_[id] = 0;
+  }
 }
 
 std::vector<Real> OvertoppingGate::sample(const State& state, const SphContext& /*ctx*/) {
@@ -54,6 +65,7 @@ void OvertoppingGate::save_state(StateWriter& w) const {
   w.put_vector(side_);
   w.put_vector(start_side_);
   w.put_vector(credited_);
+  w.put_vector(banked_);
   w.put(last_time_);
   w.put(last_volume_);
 }
@@ -63,9 +75,10 @@ void OvertoppingGate::restore_state(StateReader& r) {
   r.get_vector(side_);
   r.get_vector(start_side_);
   r.get_vector(credited_);
+  r.get_vector(banked_);
   r.get(last_time_);
   r.get(last_volume_);
-  if (start_side_.size() != side_.size() || credited_.size() != side_.size()) r.fail("gate arrays of different lengths");
+  if (start_side_.size() != side_.size() || credited_.size() != side_.size() || banked_.size() != side_.size()) r.fail("gate arrays of different lengths");
 }
 
 }  // namespace overtop::solver

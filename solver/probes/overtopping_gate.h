@@ -22,6 +22,9 @@ class OvertoppingGate final : public Probe {
   /// that the result does not depend on the thread count or on the particles' storage order.
   Real volume() const;
   Real x() const { return x_; }
+  /// The return pump (ReturnPump) has moved these particles seaward: the volume they brought
+  /// stays counted, and each is followed from now on as a particle that starts seaward.
+  void returned(const std::vector<Index>& ids);
 
   void save_state(StateWriter& w) const override;
   void restore_state(StateReader& r) override;
@@ -35,6 +38,7 @@ class OvertoppingGate final : public Probe {
   std::vector<signed char> side_;
   std::vector<signed char> start_side_;
   std::vector<Real> credited_;
+  std::vector<Real> banked_;  // by id: volume credited before the pump moved the particle back
   Real last_time_ = 0.0;
   Real last_volume_ = 0.0;
 };

@@ -27,6 +27,9 @@ struct OvertoppingRecord {
   double period = 0.0, duration = 0.0, steady_from = 0.0;
   double crest_height = 0.0;
   std::size_t removed = 0;
+  double returned = 0.0;          // m3/m the return pump put back (ReturnPump; 0 without one)
+  double seaward_start = 0.0, seaward_end = 0.0;  // m3/m: Σ m/ρ of fluid with x <= gate x
+  std::vector<double> toe_t, toe_eta;             // the "toe" wave gauge's series, if the case has one
   double wall_s = 0.0;
   bool completed = false;
 };
@@ -66,6 +69,16 @@ inline OvertoppingRecord run_overtopping(const std::string& preset, const std::v
   const solver::Particles& p = sim.state().particles;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (solver::is_fluid(p.kind[i]) && p.position[i][0] > gate->x()) r.landward += p.mass[i] / p.density[i];
+  double total = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (solver::is_fluid(p.kind[i])) total += p.mass[i] / p.density[i];
+  r.seaward_end = total - r.landward;
+  r.seaward_start = run.diagnostics["fluid_volume [m^2]"].front();  // the basin starts empty
+  r.returned = sim.return_pump() ? sim.return_pump()->returned_volume() : 0.0;
+  if (run.probes.count("toe")) {
+    r.toe_t = run.probe("toe")["t [s]"];
+    r.toe_eta = run.probe("toe")["eta [m]"];
+  }
   r.final_gate = gate->volume();
   r.removed = static_cast<std::size_t>(sim.state().removed);
   r.wall_s = run.wall_s;
@@ -80,10 +93,10 @@ inline coastal::OvertoppingRate steady_rate(const OvertoppingRecord& r) {
 inline void print_record(const char* label, const OvertoppingRecord& r) {
   const coastal::OvertoppingRate rate = steady_rate(r);
   std::printf("%s: Rc %.3f m, gate %.6f m3/m, landward %.6f m3/m (%.1f particles), window %.2f-%.2f s, "
-              "%d waves, %.6f m3/m per wave (%.1f particles), q %.3g m2/s, %zu removed, %.0f s wall\n",
+              "%d waves, %.6f m3/m per wave (%.1f particles), q %.3g m2/s, %zu removed, returned %.6f m3/m, %.0f s wall\n",
               label, r.crest_height, r.final_gate, r.landward, r.landward / r.particle_volume, rate.window_start,
               rate.window_end, rate.waves, rate.volume_per_wave, rate.volume_per_wave / r.particle_volume,
-              rate.mean_discharge, r.removed, r.wall_s);
+              rate.mean_discharge, r.removed, r.returned, r.wall_s);
 }
 
 // Issue 11's two checks on a low- and a high-crest run of the same flume (tolerance fixed there
@@ -96,9 +109,11 @@ inline void expect_gate_matches_basin_and_volume_falls(const OvertoppingRecord& 
   ASSERT_TRUE(low.completed && high.completed);
   for (const OvertoppingRecord* r : {&low, &high}) {
     ASSERT_EQ(r->removed, 0u) << "the flume is closed: nothing may leave it";
-    EXPECT_NEAR(r->final_gate, r->landward, 0.05 * r->landward + 1e-12) << "Rc = " << r->crest_height;
+    // What the return pump took from the basin was counted by the gate too.
+    const double over = r->landward + r->returned;
+    EXPECT_NEAR(r->final_gate, over, 0.05 * over + 1e-12) << "Rc = " << r->crest_height;
   }
-  EXPECT_GT(low.landward, 10.0 * low.particle_volume);
+  EXPECT_GT(low.landward + low.returned, 10.0 * low.particle_volume);
   const coastal::OvertoppingRate a = steady_rate(low), b = steady_rate(high);
   ASSERT_GE(a.waves, 1);
   EXPECT_GT(a.volume_per_wave, 0.0);
