@@ -416,8 +416,8 @@ void read_return_pump(JsonObject root, solver::CaseSpec& spec) {
   const Point zone = obj.point("x", {pump.x_from, pump.x_to});
   pump.x_from = zone[0];
   pump.x_to = zone[1];
-  if (obj.has("x") && !(zone[1] - zone[0] >= spec.dr0))
-    obj.add_problem("x", "[from, to] with to - from at least dr0 (m, where the returned water lands)",
+  if (obj.has("x") && !(zone[0] == 0.0 && zone[1] == 0.0) && !(zone[1] - zone[0] >= spec.dr0))
+    obj.add_problem("x", "[from, to] with to - from at least dr0 (m, where the returned water lands), or [0, 0] for the default",
                     fmt::format("[{}, {}]", zone[0], zone[1]));
   if (pump.enabled && !spec.structure)
     obj.add_problem("enabled", "false, or a \"structure\" whose collection basin the pump empties", "true");
