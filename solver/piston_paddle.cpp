@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "coastal/linear_wave_theory.h"
+#include "piston_near_field.h"
 #include "probes/wave_gauge.h"
 
 namespace overtop::solver {
@@ -202,6 +203,40 @@ Real PistonPaddle::target_elevation(Real t, Real dx) const {
   return 0.0;
 }
 
+Real PistonPaddle::target_near_field(Real t, Real from_face) const {
+  const Real local = t - spec_.start_time;
+  if (local <= 0.0) return 0.0;
+  Real dr, ddr;
+  switch (spec_.type) {
+    case WaveType::Regular: {
+      if (near_field_at_ != from_face) {
+        near_field_ = {piston_near_field(omega_, spec_.depth, from_face, g_) * piston_height_to_stroke(k_ * spec_.depth)};
+        near_field_at_ = from_face;
+      }
+      return near_field_[0] * regular(local).x;
+    }
+    case WaveType::Jonswap: {
+      if (near_field_at_ != from_face) {
+        near_field_.clear();
+        for (std::size_t n = 0; n < components_.size(); ++n)
+          near_field_.push_back(piston_near_field(2.0 * kPi * components_[n].frequency, spec_.depth, from_face, g_) *
+                                piston_height_to_stroke(component_k_[n] * spec_.depth));
+        near_field_at_ = from_face;
+      }
+      Real eta = 0.0;
+      for (std::size_t n = 0; n < components_.size(); ++n)
+        eta += near_field_[n] * 0.5 * component_stroke_[n] *
+               std::sin(2.0 * kPi * components_[n].frequency * local + components_[n].phase);
+      return ramp(local, dr, ddr) * eta;
+    }
+    case WaveType::Solitary:
+    case WaveType::File:
+    case WaveType::None:
+      break;
+  }
+  return 0.0;
+}
+
 PaddleMotion PistonPaddle::motion(Real t) const {
   PaddleMotion m = target(t);
   m.x += correction_x_;
@@ -210,36 +245,52 @@ PaddleMotion PistonPaddle::motion(Real t) const {
   return m;
 }
 
-Real absorption_gauge_offset(Real depth, Real support) { return std::max(0.5 * depth, support); }
+Real absorption_gauge_offset(Real /*depth*/, Real support) { return support; }
 
-void PistonPaddle::absorb(Real t, Real dt, Real eta_measured, Real dx) {
-  if (!(dt > 0.0)) return;
-  const Real filter_time = std::max(period_ / 20.0, 4.0 * dt);
-  if (!filter_started_) {
-    eta_filtered_ = eta_measured;
-    filter_started_ = true;
+void PistonPaddle::build_absorber(Real dx) {
+  AbsorptionDesignSpec design;
+  design.depth = spec_.depth;
+  design.g = g_;
+  design.gauge_offset = dx;
+  const Real f0 = 1.0 / period_;
+  if (spec_.type == WaveType::Jonswap) {
+    design.f_lo = spec_.f_min_over_fp * f0;
+    design.f_hi = spec_.f_max_over_fp * f0;
+    design.f_peak = f0;
+    design.gamma = spec_.gamma;
   } else {
-    eta_filtered_ += (eta_measured - eta_filtered_) * std::min(1.0, dt / filter_time);
+    design.f_lo = 0.5 * f0;
+    design.f_hi = 3.0 * f0;
+    if (spec_.type == WaveType::Regular) design.f_peak = f0;
   }
-  // The filter's output lags by about filter_time; the target is lagged the same way so that
-  // it cancels the generated wave and leaves the reflected one.
-  const Real reflected = eta_filtered_ - target_elevation(t - filter_time, dx);
-  // The reflected wave seen dx in front of the face reaches the face dx/c later: the correction
-  // uses the value measured dx/c ago (less the filter's lag), so it acts on the wave that is at
-  // the face now. c = sqrt(g d), the speed of the long waves that need absorbing most.
-  history_.push_back({t, reflected});
-  const Real delay = std::max(0.0, dx / std::sqrt(g_ * spec_.depth) - filter_time);
-  const Real wanted = t - delay;
-  while (history_.size() > 2 && history_[1].first <= wanted) history_.pop_front();
-  Real eta_r = history_.front().second;
-  if (history_.size() >= 2 && history_[0].first < wanted) {
-    const auto& a = history_[0];
-    const auto& b = history_[1];
-    eta_r = a.second + (b.second - a.second) * std::clamp((wanted - a.first) / (b.first - a.first), 0.0, 1.0);
-  }
+  absorber_.emplace(design);
+  absorber_dx_ = dx;
+  WaveSpec generating = spec_;
+  generating.absorption = false;
+  const PaddleTravel travel = paddle_travel(generating, g_);
+  // JONSWAP has no one stroke: its largest excursion range stands for it.
+  const Real stroke = stroke_ > 0.0 ? stroke_ : travel.back + travel.forward;
+  correction_limit_ = std::max(travel.back, travel.forward) + 0.5 * stroke;
+}
+
+void PistonPaddle::absorb(Real t, Real dt, Real eta_measured, Real dx, Real face_x) {
+  if (!(dt > 0.0)) return;
+  if (!absorber_ || dx != absorber_dx_) build_absorber(dx);
+  // The gauge is dx in front of the face, which is face_x from its rest position: the target
+  // elevation there, not at rest + dx (a phase error of k·X that would read as a reflection).
+  // Close to the face the target's near field is part of what the gauge reads, too.
+  const Real reflected = eta_measured - target_elevation(t, face_x + dx) - target_near_field(t, dx);
+  absorber_->add(t, dt, reflected);
   const Real drift_time = spec_.absorption_drift_time > 0.0 ? spec_.absorption_drift_time : 10.0 * period_;
-  // Schäffer & Klopman (2000): ΔU = −sqrt(g/d) η_R; the leak −X_c/τ keeps the mean position.
-  const Real u_new = -std::sqrt(g_ / spec_.depth) * eta_r - correction_x_ / drift_time;
+  // The velocity for the coming step (the paddle is moved to its state at t + dt/2), plus the
+  // leak −X_c/τ that pulls the correction stroke back to zero (a random walk of the filter's
+  // residual low-frequency output would otherwise accumulate).
+  Real u_new = absorber_->velocity(t + 0.5 * dt) - correction_x_ / drift_time;
+  const Real x_new = correction_x_ + u_new * dt;
+  if (correction_limit_ > 0.0 && std::abs(x_new) > correction_limit_) {
+    u_new = (std::clamp(x_new, -correction_limit_, correction_limit_) - correction_x_) / dt;
+    saturated_time_ += dt;
+  }
   correction_a_ = (u_new - correction_u_) / dt;
   correction_u_ = u_new;
   correction_x_ += correction_u_ * dt;
@@ -280,7 +331,8 @@ PaddleTravel paddle_travel(const WaveSpec& spec, Real g) {
       break;
   }
   if (spec.absorption) {
-    const Real extra = std::max(travel.back, travel.forward) + 0.5 * paddle.stroke();
+    const Real stroke = paddle.stroke() > 0.0 ? paddle.stroke() : travel.back + travel.forward;  // JONSWAP: its range
+    const Real extra = std::max(travel.back, travel.forward) + 0.5 * stroke;
     travel.back += extra;
     travel.forward += extra;
   }
@@ -300,31 +352,36 @@ WallSpec paddle_wall(const CaseSpec& spec) {
 
 void PistonPaddle::save_state(StateWriter& w) const {
   w.put_tag("PADL");
-  w.put(eta_filtered_);
   w.put(correction_x_);
   w.put(correction_u_);
   w.put(correction_a_);
-  w.put(filter_started_);
-  w.put<std::uint64_t>(history_.size());
-  for (const auto& [t, eta] : history_) {
-    w.put(t);
-    w.put(eta);
+  w.put(correction_limit_);
+  w.put(saturated_time_);
+  w.put(absorber_.has_value());
+  if (absorber_) {
+    w.put(absorber_dx_);
+    absorber_->save_state(w);
   }
 }
 
 void PistonPaddle::restore_state(StateReader& r) {
   r.expect_tag("PADL", "paddle absorption");
-  r.get(eta_filtered_);
   r.get(correction_x_);
   r.get(correction_u_);
   r.get(correction_a_);
-  r.get(filter_started_);
-  const auto n = r.get<std::uint64_t>();
-  if (n > (1u << 28)) r.fail("an absorption history longer than any run keeps");
-  history_.clear();
-  for (std::uint64_t k = 0; k < n; ++k) {
-    const Real t = r.get<Real>();
-    history_.emplace_back(t, r.get<Real>());
+  r.get(correction_limit_);
+  r.get(saturated_time_);
+  if (r.get<bool>()) {
+    // The filter's design comes from the preset and the gauge offset; only its state is read.
+    const Real dx = r.get<Real>();
+    if (!(dx > 0.0)) r.fail("an absorption gauge offset that is not positive");
+    const Real limit = correction_limit_;
+    build_absorber(dx);
+    correction_limit_ = limit;
+    absorber_->restore_state(r);
+  } else {
+    absorber_.reset();
+    absorber_dx_ = -1.0;
   }
 }
 

@@ -154,6 +154,12 @@ void CaseRun::write_summary(int frames, double wall) const {
   std::vector<OvertoppingReport> overtopping =
       run_overtopping_reports(spec, recorder_->gate_records(), metrics, state.time, preset_.formulas.weggel,
                               separation ? &*separation : nullptr);
+  // Each report's window: the mean level at the toe and the paddle's mean position over it
+  // (overtopping.md shows them; summary.json's overtopping block below).
+  for (OvertoppingReport& r : overtopping) {
+    r.toe_mean_level = recorder_->toe_mean_level(r.window_start, r.window_end);
+    r.paddle_mean_position = recorder_->paddle_mean_position(r.window_start, r.window_end);
+  }
   if (!overtopping.empty()) {
     // The report's charts, drawn here because every caller has joined its render thread by now
     // (ImGui's context is global). A chart that cannot be drawn is said in the summary, not fatal:
@@ -179,6 +185,15 @@ void CaseRun::write_summary(int frames, double wall) const {
     }
     summary["overtopping"] = overtopping_json(overtopping.front());
     if (!chart_problem.empty()) summary["overtopping"]["charts_problem"] = chart_problem;
+    // Issue 25: the level at the toe and the paddle's drift over the report's window (null where
+    // the case has no toe gauge or paddle), and what the return pump put back.
+    nlohmann::json& ot = summary["overtopping"];
+    const OvertoppingReport& first = overtopping.front();
+    ot["toe_level_gauge"] = recorder_->toe_gauge().empty() ? nlohmann::json(nullptr) : nlohmann::json(recorder_->toe_gauge());
+    ot["toe_mean_level_m"] = first.toe_mean_level ? nlohmann::json(*first.toe_mean_level) : nlohmann::json(nullptr);
+    ot["paddle_mean_position_m"] = first.paddle_mean_position ? nlohmann::json(*first.paddle_mean_position) : nlohmann::json(nullptr);
+    ot["return_pump"] = sim_->return_pump() != nullptr;
+    ot["returned_volume_m3_per_m"] = sim_->return_pump() ? sim_->return_pump()->returned_volume() : 0.0;
     if (overtopping.size() > 1) {
       nlohmann::json all = nlohmann::json::array();
       for (const OvertoppingReport& r : overtopping) all.push_back(overtopping_json(r));
