@@ -31,18 +31,12 @@ void compute_kernel_correction(const Particles& p, const NeighborGrid& grid, con
       out[ui] = Mat2::Identity();
       continue;
     }
-    // M = Σ V_j (r_j − r_i) ⊗ ∇_iW_ij = −Σ V_j F r_ij ⊗ r_ij: symmetric.
-    Real xx = 0.0, xy = 0.0, yy = 0.0;
+    CorrectionMatrixSum m;
     for_each_neighbour(p, grid, ctx, i, [&](Index j, const Vec2& rij, Real r) {
       const auto uj = static_cast<std::size_t>(j);
-      const Real c = -(p.mass[uj] / p.density[uj]) * ctx.kernel.gradient_factor(r);
-      xx += c * rij[0] * rij[0];
-      xy += c * rij[0] * rij[1];
-      yy += c * rij[1] * rij[1];
+      m.add(p.mass[uj] / p.density[uj], rij, ctx.kernel.gradient_factor(r));
     });
-    Mat2 m;
-    m << xx, xy, xy, yy;
-    out[ui] = regularised_correction(m, min_determinant);
+    out[ui] = regularised_correction(m.matrix(), min_determinant);
   }
 }
 

@@ -11,7 +11,9 @@
 // the default 0.4 leaves the top row of a flat surface uncorrected and corrects the rows under
 // it. Schulze et al. (2025) apply the correction in a surface layer only, to save its cost; here
 // it is computed for every fluid particle (in the bulk L ≈ I, so that restriction would change
-// the result little): simpler, and the cost is measured (docs/performance.md).
+// the result little): simpler, and the cost is measured (docs/performance.md). Its sums read the
+// same pairs as the kernel sum and the SPS gradient, so WCSPH carries them in that loop
+// (neighbour_sums.h); compute_kernel_correction is the loop of its own, for runs without either.
 #include <vector>
 
 #include "sph_context.h"
@@ -22,6 +24,30 @@ using Mat2 = Eigen::Matrix<Real, 2, 2>;
 
 /// The blend of I and M⁻¹ above; I when det M ≤ min_determinant.
 Mat2 regularised_correction(const Mat2& m, Real min_determinant);
+
+// M_i of one particle, pair by pair, so that another neighbour loop can carry it along.
+// M = Σ V_j (r_j − r_i) ⊗ ∇_iW_ij = −Σ V_j F r_ij ⊗ r_ij: symmetric, three sums.
+struct CorrectionMatrixSum {
+  Real xx = 0.0, xy = 0.0, yy = 0.0;
+  void add(Real vj, const Vec2& rij, Real grad_factor) {
+    const Real c = -vj * grad_factor;
+    xx += c * rij[0] * rij[0];
+    xy += c * rij[0] * rij[1];
+    yy += c * rij[1] * rij[1];
+  }
+  Mat2 matrix() const {
+    Mat2 m;
+    m << xx, xy, xy, yy;
+    return m;
+  }
+};
+
+// Where a loop that carries the sums stores L: out[i] for every particle (I on walls, as
+// compute_kernel_correction). No out: the loop computes no correction.
+struct CorrectionTarget {
+  std::vector<Mat2>* out = nullptr;
+  Real min_determinant = 0.4;
+};
 
 /// L_i of every particle: fluid from its fluid and wall neighbours, walls I (their pressure is
 /// extrapolated from the fluid, which the fluid rows' L already corrects). Writes out[i] only.

@@ -17,15 +17,29 @@ ViscositySettings make_viscosity_settings(const CaseSpec& spec) {
   return s;
 }
 
-void compute_kernel_sum_and_sps(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
-                                const ViscositySettings& settings) {
+namespace {
+
+template <bool kKernelSum, bool kSps>
+bool neighbour_sums_with_correction(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
+                                    const ViscositySettings& settings, const CorrectionTarget& correction) {
+  if (correction.out) {
+    compute_neighbour_sums<kKernelSum, kSps, true>(p, grid, ctx, sps_model(settings), correction);
+    return true;
+  }
+  compute_neighbour_sums<kKernelSum, kSps>(p, grid, ctx, sps_model(settings));
+  return false;
+}
+
+}  // namespace
+
+bool compute_kernel_sum_and_sps(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
+                                const ViscositySettings& settings, const CorrectionTarget& correction) {
   // Without SPS ν_T stays 0 from the initial state; the vorticity waits for an output.
   if (settings.surface_each_step && settings.cs > 0.0)
-    compute_neighbour_sums<true, true>(p, grid, ctx, sps_model(settings));
-  else if (settings.surface_each_step)
-    compute_kernel_sum(p, grid, ctx);
-  else if (settings.cs > 0.0)
-    compute_sps_turbulence(p, grid, ctx, sps_model(settings));
+    return neighbour_sums_with_correction<true, true>(p, grid, ctx, settings, correction);
+  if (settings.surface_each_step) return neighbour_sums_with_correction<true, false>(p, grid, ctx, settings, correction);
+  if (settings.cs > 0.0) return neighbour_sums_with_correction<false, true>(p, grid, ctx, settings, correction);
+  return false;
 }
 
 void apply_surface_viscosity(Particles& p, const ViscositySettings& settings) {

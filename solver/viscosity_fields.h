@@ -2,6 +2,7 @@
 // The settings of the viscosity stages both schemes run before their forces (after the wall
 // extrapolation, whose ghost velocities the SPS gradient reads): the kernel sum and SPS velocity
 // gradient in one neighbour loop, then surface viscosity, giving ν_E on every fluid particle.
+#include "kernel_correction.h"
 #include "sph_context.h"
 #include "sps_turbulence.h"
 
@@ -23,8 +24,10 @@ inline SpsModel sps_model(const ViscositySettings& s) { return SpsModel{s.cs, s.
 
 // The kernel sum (when a step reads the free surface) and ν_T (with SPS), in one neighbour loop
 // when both are on. Reads the walls' extrapolated velocities: extrapolate_wall_state comes first.
-void compute_kernel_sum_and_sps(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
-                                const ViscositySettings& settings);
+// With a correction target, that loop also gives the kernel correction L (WCSPH) and returns
+// true; false when neither sum runs, and then the caller computes L in a loop of its own.
+bool compute_kernel_sum_and_sps(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
+                                const ViscositySettings& settings, const CorrectionTarget& correction = {});
 
 // ν_E = ν_w + ν_T + w ν_S on every fluid particle, from the fields above (surface_viscosity.h).
 void apply_surface_viscosity(Particles& p, const ViscositySettings& settings);

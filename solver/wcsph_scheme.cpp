@@ -57,9 +57,15 @@ void WcsphScheme::evaluate(Particles& p, StepProfile& profile) {
   profile.time(Stage::NeighbourSearch, [&] { find_neighbours(p); });
   profile.time(Stage::EquationOfState, [&] { compute_pressure(p); });
   profile.time(Stage::WallExtrapolation, [&] { extrapolate_wall_state(p, grid_, ctx_); });
-  profile.time(Stage::KernelSumSps, [&] { compute_kernel_sum_and_sps(p, grid_, ctx_, viscosity_); });
+  // The correction's M_i sums ride in the kernel-sum + SPS loop (same pairs, nothing between
+  // that loop and the rates moves a particle or changes a density); a loop of its own only when
+  // that loop does not run.
+  CorrectionTarget correction;
+  if (solver_.kernel_correction.enabled) correction = {&correction_, solver_.kernel_correction.min_determinant};
+  const bool corrected =
+      profile.time(Stage::KernelSumSps, [&] { return compute_kernel_sum_and_sps(p, grid_, ctx_, viscosity_, correction); });
   profile.time(Stage::SurfaceViscosity, [&] { apply_surface_viscosity(p, viscosity_); });
-  if (solver_.kernel_correction.enabled)
+  if (solver_.kernel_correction.enabled && !corrected)
     profile.time(Stage::KernelCorrection, [&] {
       compute_kernel_correction(p, grid_, ctx_, solver_.kernel_correction.min_determinant, correction_);
     });

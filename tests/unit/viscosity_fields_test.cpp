@@ -6,6 +6,7 @@
 #include <random>
 
 #include "solver/case_builder.h"
+#include "solver/kernel_correction.h"
 #include "solver/kernel_sum.h"
 #include "solver/particle_sort.h"
 #include "solver/sps_turbulence.h"
@@ -86,7 +87,53 @@ void expect_same_fields(NeighbourLists lists) {
   EXPECT_EQ(turbulent, fluid);  // the random velocities strain every particle
 }
 
+// The kernel correction's M_i carried in that loop (WCSPH's path) gives, to the bit, the L of its
+// own loop, and leaves the loop's other fields as they were; with neither the kernel sum nor SPS
+// to run, the loop reports that it did not compute L.
+void expect_same_correction(NeighbourLists lists, bool surface, bool sps) {
+  Tank fused = disturbed_tank(lists);
+  Tank apart = disturbed_tank(lists);
+  if (!sps) fused.spec.turbulence.model = TurbulenceModel::None;
+  if (!surface) fused.spec.surface_viscosity.enabled = false;
+  const SphContext ctx = make_context(fused.spec);
+  const ViscositySettings settings = make_viscosity_settings(fused.spec);
+  const Real min_det = 0.4;
+  std::vector<Mat2> carried, own;
+  extrapolate_wall_state(fused.state.particles, fused.grid, ctx);
+  const bool done = compute_kernel_sum_and_sps(fused.state.particles, fused.grid, ctx, settings, {&carried, min_det});
+  Particles& q = apart.state.particles;
+  extrapolate_wall_state(q, apart.grid, ctx);
+  compute_kernel_sum_and_sps(q, apart.grid, ctx, settings);
+  compute_kernel_correction(q, apart.grid, ctx, min_det, own);
+  if (!surface && !sps) {
+    EXPECT_FALSE(done);
+    EXPECT_TRUE(carried.empty());
+    return;
+  }
+  ASSERT_TRUE(done);
+  const Particles& p = fused.state.particles;
+  ASSERT_EQ(carried.size(), own.size());
+  std::size_t corrected = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    ASSERT_EQ(carried[i], own[i]) << i;
+    if (is_fluid(p.kind[i]) && carried[i] != Mat2::Identity()) ++corrected;
+    ASSERT_EQ(p.kernel_sum[i], q.kernel_sum[i]) << i;
+    ASSERT_EQ(p.nu_turbulent[i], q.nu_turbulent[i]) << i;
+  }
+  EXPECT_GT(corrected, 300u);  // of 450 fluid particles: all but the top rows and the splashes
+}
+
 }  // namespace
+
+TEST(ViscosityFields, CorrectionCarriedInTheLoopEqualsItsOwnLoop) {
+  for (NeighbourLists lists : {NeighbourLists::None, NeighbourLists::Build})
+    for (bool surface : {true, false})
+      for (bool sps : {true, false}) {
+        SCOPED_TRACE(::testing::Message() << "lists " << (lists == NeighbourLists::Build) << " surface " << surface
+                                          << " sps " << sps);
+        expect_same_correction(lists, surface, sps);
+      }
+}
 
 TEST(ViscosityFields, OneLoopPassEqualsSeparatePassesOverCells) { expect_same_fields(NeighbourLists::None); }
 
