@@ -49,6 +49,18 @@ void append_events_markdown(std::ostringstream& s, const OvertoppingReport& r) {
   for (const std::string& c : r.charts) s << "![" << c << "](" << c << ")\n\n";
 }
 
+// EurOtop's inputs from the toe conditions: Hm0 = H and T_m-1,0 = T for regular waves.
+coastal::EurotopConditions eurotop_conditions(const ToeConditions& toe, double g) {
+  coastal::EurotopConditions c;
+  c.hm0 = toe.wave_height;
+  c.tm10 = toe.wave_period;
+  c.crest_freeboard = toe.crest_freeboard;
+  c.toe_depth = toe.toe_depth;
+  c.cot_alpha = toe.slope;
+  c.g = g;
+  return c;
+}
+
 }  // namespace
 
 std::string steady_window_rule(const coastal::SteadyWindow& w, double ramp_time, double travel_distance) {
@@ -84,13 +96,7 @@ OvertoppingReport make_overtopping_report(const std::string& gate, const Measure
 
   // Regular waves into formulas fitted to irregular ones: Hm0 = H, T_m-1,0 = T (see
   // eurotop_overtopping.h); the energy-equivalent Hm0 = sqrt(2) H is reported beside it.
-  coastal::EurotopConditions c;
-  c.hm0 = toe.wave_height;
-  c.tm10 = toe.wave_period;
-  c.crest_freeboard = toe.crest_freeboard;
-  c.toe_depth = toe.toe_depth;
-  c.cot_alpha = toe.slope;
-  c.g = toe.g;
+  coastal::EurotopConditions c = eurotop_conditions(toe, toe.g);
   r.eurotop = coastal::eurotop_mean_overtopping(c);
   c.hm0 = std::sqrt(2.0) * toe.wave_height;
   r.eurotop_energy_equivalent = coastal::eurotop_mean_overtopping(c);
@@ -408,13 +414,7 @@ std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& s
                                                r.event_min_volume, r.event_min_gap);
       r.statistics = coastal::overtopping_statistics(r.events, r.waves, length);
       r.q_standard_error = r.statistics.q_standard_error;
-      coastal::EurotopConditions c;
-      c.hm0 = toe.wave_height;
-      c.tm10 = toe.wave_period;
-      c.crest_freeboard = toe.crest_freeboard;
-      c.toe_depth = toe.toe_depth;
-      c.cot_alpha = toe.slope;
-      c.g = g;
+      const coastal::EurotopConditions c = eurotop_conditions(toe, g);
       r.eurotop_volumes = coastal::eurotop_volume_distribution(c, r.eurotop.q, mean_period);
       const coastal::OvertoppingVolumeDistribution at_measured =
           coastal::eurotop_volume_distribution(c, r.mean_q, mean_period);
