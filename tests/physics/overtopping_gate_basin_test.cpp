@@ -6,28 +6,14 @@
 // and the volume per wave falls as the crest rises. The long version (whole flume, 8 s) is
 // tests/validation/overtopping_gate_basin_test.cpp.
 #include "tests/support/overtopping_run.h"
+#include "tests/support/short_seawall_flume.h"
 
 using namespace overtop::test;
 
 namespace {
 
-// The three wave gauges are only there because the preset's reflection_analysis names them; this
-// test reads the gate alone.
-const std::vector<std::string> kShortFlume{
-    "dr0=0.02",
-    "waves.paddle_x=0.7",
-    "domain.min=[0.45, -0.1]",
-    R"(walls=[{"points": [[0.7, 0.0], [1.0, 0.0], [1.8, 0.08]]}])",
-    R"(fluid=[{"polygon": [[0.7, 0.0], [1.0, 0.0], [1.8, 0.08], [2.16, 0.2], [0.7, 0.2]]}])",
-    R"(probes=[{"name": "g1", "type": "wave_gauge", "x": 0.8}, {"name": "g2", "type": "wave_gauge", "x": 0.86},
-               {"name": "g3", "type": "wave_gauge", "x": 0.95}, {"name": "gate", "type": "overtopping_gate"}])",
-    // Steady window from 1 s ramp + 1.19 s travel to the toe + 2 periods = 4.19 s: one whole wave.
-    "duration=5.3",
-    "reflection_analysis.from_t=3",
-};
-
 std::vector<std::string> with_crest(const char* rc) {
-  std::vector<std::string> sets = kShortFlume;
+  std::vector<std::string> sets = short_seawall_flume(/*toe_gauge=*/false);
   sets.push_back(std::string("structure.crest_height=") + rc);
   return sets;
 }
