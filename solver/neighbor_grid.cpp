@@ -65,6 +65,12 @@ void NeighborGrid::build_lists(const std::vector<Vec2>& x, Real radius) {
     list_start_[static_cast<std::size_t>(i) + 1] = c;
   }
   for (std::size_t i = 0; i < x.size(); ++i) list_start_[i + 1] += list_start_[i];
+  // Every entry is rewritten below: drop the old ones before growing, or the reallocation would
+  // copy them and hold both arrays at once, the peak of a run's memory.
+  if (list_.capacity() < list_start_.back()) {
+    list_.clear();
+    list_.shrink_to_fit();
+  }
   list_.resize(list_start_.back());
 #pragma omp parallel for schedule(dynamic, kListChunk)
   for (Index i = 0; i < n; ++i) {
