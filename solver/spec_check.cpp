@@ -872,19 +872,38 @@ double estimated_particle_count(const CaseSpec& spec) {
 
 std::vector<SpecProblem> check(const CaseSpec& spec) { return Checker(spec).run(); }
 
+namespace {
+// A shortfall below a thousandth of a row is no water level a gauge can see; below it a dr0
+// typed to a few digits (0.0146666 for 0.44 m / 30) would warn about a fraction of a micrometre.
+constexpr Real kFillTolerance = 1e-3;
+
+// The shortest decimal dr0 that fills `length` with exactly `cells` rows, within the tolerance:
+// length/cells is rounded down, since rounded up (0.007143 for 0.1 m / 14) it fills a row less.
+std::string filling_dr0(Real length, long long cells) {
+  const Real exact = length / static_cast<Real>(cells);
+  for (int digits = 4; digits <= 12; ++digits) {
+    const Real scale = std::pow(10.0, digits - 1 - static_cast<int>(std::floor(std::log10(exact))));
+    const Real d = std::floor(exact * scale) / scale;
+    if (whole_cells(length, d) == cells && length - static_cast<Real>(cells) * d <= kFillTolerance * d)
+      return fmt::format("{:.{}g}", d, digits);
+  }
+  return fmt::format("{}", exact);
+}
+}  // namespace
+
 std::vector<SpecProblem> fill_warnings(const CaseSpec& spec) {
   std::vector<SpecProblem> warnings;
   const Real dr0 = spec.dr0;
   auto side = [&](Real length, const std::string& path, const char* what, const char* rows, const char* effect) {
     const long long cells = whole_cells(length, dr0);
     const Real shortfall = length - static_cast<Real>(cells) * dr0;
-    if (shortfall <= 1e-6 * dr0 || cells < 1) return;
+    if (shortfall <= kFillTolerance * dr0 || cells < 1) return;
     warnings.push_back(
         {path, std::string("a ") + what + " that is a whole number of dr0 = " + fmt::format("{}", dr0) + " m (blocks fill whole " +
                    rows + ")",
-         fmt::format("{}", length) + " m, " + fmt::format("{:.4g}", length / dr0) + " " + rows + ": the fluid fills " + fmt::format("{:.4g}", cells * dr0) + " m, " +
-             fmt::format("{:.4g}", shortfall) + " m short" + effect + "; dr0 = " + fmt::format("{:.4g}", length / static_cast<Real>(cells + 1)) + " or " +
-             fmt::format("{:.4g}", length / static_cast<Real>(cells)) + " fills it"});
+         fmt::format("{}", length) + " m, " + fmt::format("{:.6g}", length / dr0) + " " + rows + ": the fluid fills " + fmt::format("{:.4g}", cells * dr0) + " m, " +
+             fmt::format("{:.4g}", shortfall) + " m short" + effect + "; dr0 = " + filling_dr0(length, cells + 1) + " or " +
+             filling_dr0(length, cells) + " fills it"});
   };
   for (std::size_t i = 0; i < spec.fluid.size(); ++i) {
     const FluidSpec& f = spec.fluid[i];

@@ -85,12 +85,17 @@ TEST(PresetCheck, FluidNotAWholeNumberOfRowsRunsWithAWarning) {
   ASSERT_TRUE(r.ok()) << format_problems(r.problems);
   EXPECT_EQ(format_warnings(r.warnings),
             "warning: cases/x.json: /fluid/0/box: expected a height that is a whole number of dr0 = 0.007 m "
-            "(blocks fill whole rows), found 0.3 m, 42.86 rows: the fluid fills 0.294 m, 0.006 m short, so the "
-            "water starts that much below its still level and wave gauges read that much low; dr0 = 0.006977 or "
-            "0.007143 fills it\n"
+            "(blocks fill whole rows), found 0.3 m, 42.8571 rows: the fluid fills 0.294 m, 0.006 m short, so the "
+            "water starts that much below its still level and wave gauges read that much low; dr0 = 0.0069767 or "
+            "0.0071428 fills it\n"
             "warning: cases/x.json: /fluid/0/box: expected a width that is a whole number of dr0 = 0.007 m "
-            "(blocks fill whole columns), found 0.2 m, 28.57 columns: the fluid fills 0.196 m, 0.004 m short; "
-            "dr0 = 0.006897 or 0.007143 fills it\n");
+            "(blocks fill whole columns), found 0.2 m, 28.5714 columns: the fluid fills 0.196 m, 0.004 m short; "
+            "dr0 = 0.0068965 or 0.0071428 fills it\n");
+  // The dr0 it suggests fills both sides (rounded up, 0.007143 filled one row less), and a shortfall
+  // under a thousandth of a row is not worth a warning.
+  LoadResult suggested = load_patched({{"dr0", 0.0071428}});
+  ASSERT_TRUE(suggested.ok()) << format_problems(suggested.problems);
+  EXPECT_EQ(format_warnings(suggested.warnings), "");
   LoadResult polygon = load_patched({{"dr0", 0.007}, {"fluid", {{{"polygon", {{0, 0}, {0.2, 0}, {0.2, 0.294}, {0, 0.294}}}}}}});
   ASSERT_TRUE(polygon.ok()) << format_problems(polygon.problems);
   EXPECT_EQ(format_warnings(polygon.warnings), "");
