@@ -878,7 +878,7 @@ namespace {
 constexpr Real kFillTolerance = 1e-3;
 
 // The shortest decimal dr0 that fills `length` with exactly `cells` rows, within the tolerance:
-// length/cells is rounded down, since rounded up (0.007143 for 0.1 m / 14) it fills a row less.
+// length/cells is rounded down, since rounded up (0.007143 for 0.3 m / 42) it fills a row less.
 std::string filling_dr0(Real length, long long cells) {
   const Real exact = length / static_cast<Real>(cells);
   for (int digits = 4; digits <= 12; ++digits) {
