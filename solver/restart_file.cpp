@@ -17,18 +17,21 @@ std::uint64_t fnv1a_64(std::string_view bytes) {
   return h.value;
 }
 
+// Written into one buffer sized at once: the solver's state is the whole run's memory again, and
+// a writer joined to a header afterwards held it three times while a checkpoint was encoded.
 std::string encode_restart(std::uint64_t case_hash, std::string_view solver_state, std::string_view app_state) {
   StateWriter w;
-  std::string out(kMagic, 16);
+  w.reserve(16 + sizeof kRestartFormatVersion + sizeof kByteOrderMark + sizeof case_hash + 2 * sizeof(std::uint64_t) +
+            solver_state.size() + app_state.size() + sizeof(std::uint64_t));
+  w.put_raw(std::string_view(kMagic, 16));
   w.put(kRestartFormatVersion);
   w.put(kByteOrderMark);
   w.put(case_hash);
   w.put_string(solver_state);
   w.put_string(app_state);
-  out += w.bytes();
-  const std::uint64_t sum = fnv1a_64(out);
-  out.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-  return out;
+  const std::uint64_t sum = fnv1a_64(w.bytes());
+  w.put(sum);
+  return std::move(w).release();
 }
 
 RestartContents decode_restart(std::string_view bytes, std::uint64_t expected_case_hash) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "types.h"
@@ -67,7 +68,12 @@ class StateWriter {
   }
   /// Opens a section: `tag` is four characters naming what follows.
   void put_tag(const char (&tag)[5]) { append(tag, 4); }
+  /// Bytes as they are, with no length before them (a file's magic).
+  void put_raw(std::string_view s) { append(s.data(), s.size()); }
+  void reserve(std::size_t n) { bytes_.reserve(n); }
   const std::string& bytes() const { return bytes_; }
+  /// The bytes, moved out: a state of 200k particles is ≈ 50 MB, not to be copied once more.
+  std::string release() && { return std::move(bytes_); }
   /// FNV-1a of everything written (digest_only writers).
   std::uint64_t digest() const { return digest_.value; }
 
