@@ -196,8 +196,18 @@ void Simulation::put_clock_and_particles(StateWriter& w) const {
   state_.particles.save_state(w);
 }
 
+// Sized by a counting pass and moved out: the state is the run's memory once more, and grown
+// by doubling then copied out it was held about three times over at a checkpoint.
 std::string Simulation::save_state() const {
+  StateWriter size = StateWriter::size_only();
+  write_state(size);
   StateWriter w;
+  w.reserve(size.size());
+  write_state(w);
+  return std::move(w).release();
+}
+
+void Simulation::write_state(StateWriter& w) const {
   w.put_tag("SIMU");
   put_clock_and_particles(w);
   scheme_->save_state(w);
@@ -214,7 +224,6 @@ std::string Simulation::save_state() const {
   w.put(first_dt_);
   w.put(profile_);
   w.put_tag("END.");
-  return w.bytes();
 }
 
 std::uint64_t Simulation::state_digest() const {

@@ -95,6 +95,7 @@ class Simulation {
   void move_paddle();
   StepReport step_stages();  // step() without its own timing
   void put_clock_and_particles(StateWriter& w) const;
+  void write_state(StateWriter& w) const;  // what save_state returns
   std::unique_ptr<PistonPaddle> paddle_;
   std::vector<Vec2> paddle_rest_;  // rest position by particle id (paddle particles only)
   PaddleMotion paddle_now_;

@@ -48,7 +48,14 @@ class StateWriter {
   /// would otherwise hold ≈ 50 MB more at the run's end).
   static StateWriter digest_only() {
     StateWriter w;
-    w.digest_only_ = true;
+    w.mode_ = Mode::Digest;
+    return w;
+  }
+  /// Size only: counts what would be written, so that a writer can be sized once beforehand
+  /// (grown by doubling, a 50 MB state held one and a half times that while it was copied over).
+  static StateWriter size_only() {
+    StateWriter w;
+    w.mode_ = Mode::Size;
     return w;
   }
   template <class T>
@@ -76,15 +83,20 @@ class StateWriter {
   std::string release() && { return std::move(bytes_); }
   /// FNV-1a of everything written (digest_only writers).
   std::uint64_t digest() const { return digest_.value; }
+  /// Bytes written so far, in any mode.
+  std::size_t size() const { return size_; }
 
  private:
+  enum class Mode { Bytes, Digest, Size };
   void append(const void* p, std::size_t n) {
-    if (digest_only_) digest_.add(p, n);
-    else bytes_.append(static_cast<const char*>(p), n);
+    size_ += n;
+    if (mode_ == Mode::Digest) digest_.add(p, n);
+    else if (mode_ == Mode::Bytes) bytes_.append(static_cast<const char*>(p), n);
   }
   std::string bytes_;
   Fnv1a64 digest_;
-  bool digest_only_ = false;
+  std::size_t size_ = 0;
+  Mode mode_ = Mode::Bytes;
 };
 
 class StateReader {
