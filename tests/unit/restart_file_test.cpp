@@ -118,3 +118,17 @@ TEST(RestartFile, DigestOnlyWriterHashesWhatAWriterWouldHold) {
   EXPECT_EQ(digest.digest(), fnv1a_64(bytes.bytes()));
   EXPECT_EQ(fnv1a_64("a"), 0xaf63dc4c8601ec8cull);  // the published FNV-1a 64 test vector
 }
+
+TEST(RestartFile, SizeOnlyWriterCountsWhatAWriterWouldHold) {
+  // Simulation::save_state sizes its buffer by this count; a short count would regrow it.
+  StateWriter bytes, size = StateWriter::size_only();
+  for (StateWriter* w : {&bytes, &size}) {
+    w->put_tag("TEST");
+    w->put_vector(std::vector<Vec2>{Vec2(1, 2), Vec2(-3, 4.5)});
+    w->put_string("abc");
+    w->put_raw("raw");
+  }
+  EXPECT_TRUE(size.bytes().empty());
+  EXPECT_EQ(size.size(), bytes.bytes().size());
+  EXPECT_EQ(size.size(), 4u + 8u + 32u + 8u + 3u + 3u);
+}
