@@ -3,6 +3,12 @@
 // dr0 = 2 cm, for 5.3 s (steady window from 1 s ramp + 1.19 s travel to the toe + 2 periods =
 // 4.19 s: one whole wave). The three wave gauges are there because the preset's
 // reflection_analysis names them; `toe_gauge` adds one at x = 1.75 m before the toe.
+//
+// The preset runs at h = 2 dr0 with the kernel correction and the lattice surface-viscosity ramp
+// (issue 25 part 5, as the other wave presets); this flume keeps the settings it had before,
+// h = 1.3 dr0, no correction, the plain ramp, because CI is near its 25 minutes: at the preset's
+// settings the two physics tests on it took 36 s each instead of 18 (one thread; they pass there
+// too, docs/validation.md §1.2). Their tolerances were set at these settings and are not moved.
 #include <string>
 #include <vector>
 
@@ -20,6 +26,9 @@ inline std::vector<std::string> short_seawall_flume(bool toe_gauge) {
       R"({"name": "g3", "type": "wave_gauge", "x": 0.95}, )" + toe + R"({"name": "gate", "type": "overtopping_gate"}])",
       "duration=5.3",
       "reflection_analysis.from_t=3",
+      "solver.h_over_dr0=1.3",
+      "solver.kernel_correction.enabled=false",
+      "surface_viscosity.ramp_lattice=null",
   };
 }
 
