@@ -16,5 +16,7 @@ TEST(SlopingSeawallValidation, VolumePerWaveAgreesAtOneAndAHalfTimesTheSpacing) 
   ASSERT_GE(a.waves, 3);
   ASSERT_GT(a.volume_per_wave, 0.0);
   EXPECT_NEAR(b.volume_per_wave, a.volume_per_wave, 0.30 * a.volume_per_wave);
-  EXPECT_NEAR(fine.final_gate, fine.landward, 0.05 * fine.landward);
+  // What the return pump (on in the preset) took from the basin was counted by the gate too.
+  const double over = fine.landward + fine.returned;
+  EXPECT_NEAR(fine.final_gate, over, 0.05 * over);
 }
