@@ -874,7 +874,7 @@ std::vector<SpecProblem> check(const CaseSpec& spec) { return Checker(spec).run(
 
 namespace {
 // A shortfall below a thousandth of a row is no water level a gauge can see; below it a dr0
-// typed to a few digits (0.0146666 for 0.44 m / 30) would warn about a fraction of a micrometre.
+// typed to a few digits (0.01466666 for 0.44 m / 30) would warn about a fifth of a micrometre.
 constexpr Real kFillTolerance = 1e-3;
 
 // The shortest decimal dr0 that fills `length` with exactly `cells` rows, within the tolerance:
