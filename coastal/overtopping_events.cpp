@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace overtop::coastal {
 
@@ -60,6 +61,119 @@ std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, c
     if (current.volume >= 0.5 * min_volume) events.push_back(current);
   }
   return events;
+}
+
+std::vector<double> zero_down_crossings(const std::vector<double>& t, const std::vector<double>& eta, double from,
+                                        double to) {
+  std::vector<double> crossings;
+  double sum = 0.0;
+  long n = 0;
+  for (std::size_t i = 0; i < t.size() && i < eta.size(); ++i)
+    if (t[i] >= from && t[i] <= to && std::isfinite(eta[i])) {
+      sum += eta[i];
+      ++n;
+    }
+  if (n == 0) return crossings;
+  const double mean = sum / static_cast<double>(n);
+  bool have_previous = false;
+  double t0 = 0.0, e0 = 0.0;
+  for (std::size_t i = 0; i < t.size() && i < eta.size(); ++i) {
+    if (t[i] < from || t[i] > to || !std::isfinite(eta[i])) continue;
+    const double e1 = eta[i] - mean;
+    if (have_previous && e0 >= 0.0 && e1 < 0.0) crossings.push_back(t0 + (t[i] - t0) * e0 / (e0 - e1));
+    t0 = t[i];
+    e0 = e1;
+    have_previous = true;
+  }
+  return crossings;
+}
+
+namespace {
+
+// V(t) between samples, held at the ends.
+double volume_at(const std::vector<double>& t, const std::vector<double>& v, double at) {
+  if (at <= t.front()) return v.front();
+  if (at >= t.back()) return v.back();
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(t.begin(), t.end(), at) - t.begin());
+  const double w = (at - t[i - 1]) / (t[i] - t[i - 1]);
+  return v[i - 1] + w * (v[i] - v[i - 1]);
+}
+
+}  // namespace
+
+std::optional<WaveByWaveOvertopping> wave_by_wave_overtopping(const std::vector<double>& gate_t,
+                                                              const std::vector<double>& gate_volume,
+                                                              const std::vector<double>& toe_t,
+                                                              const std::vector<double>& toe_eta,
+                                                              double window_start, double window_end,
+                                                              double min_volume, double mean_period) {
+  if (gate_t.size() != gate_volume.size() || gate_t.size() < 2 || !(mean_period > 0.0) ||
+      !(window_end > window_start))
+    return std::nullopt;
+  // Crossings from a period before the window, so that every lag still bounds its first wave.
+  const std::vector<double> crossings =
+      zero_down_crossings(toe_t, toe_eta, window_start - mean_period, window_end);
+  const auto bounds_at = [&](double lag) {
+    std::vector<double> b;
+    for (double c : crossings)
+      if (c + lag >= window_start && c + lag <= window_end) b.push_back(c + lag);
+    return b;
+  };
+  // The lag whose bounds lie deepest in the gate's quiet stretches: the flow |ΔV| within ±T_m/4
+  // of each bound, weighted 1 at the bound falling to 0 at T_m/4, averaged over the bounds, on 64
+  // lags over a period (the first of equal ones, so the choice is reproducible). The wide window
+  // prefers the pause between two waves to the shorter pauses between one wave's spurts.
+  constexpr int kLags = 64;
+  const double reach = 0.25 * mean_period;
+  const auto flow_near = [&](double bound) {
+    double flow = 0.0;
+    auto i = static_cast<std::size_t>(std::lower_bound(gate_t.begin(), gate_t.end(), bound - reach) - gate_t.begin());
+    for (i = std::max<std::size_t>(i, 1); i < gate_t.size() && gate_t[i - 1] < bound + reach; ++i) {
+      const double mid = 0.5 * (gate_t[i - 1] + gate_t[i]);
+      flow += std::abs(gate_volume[i] - gate_volume[i - 1]) * std::max(0.0, 1.0 - std::abs(mid - bound) / reach);
+    }
+    return flow;
+  };
+  double best_lag = 0.0, best_flow = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < kLags; ++j) {
+    const double lag = mean_period * j / kLags;
+    const std::vector<double> b = bounds_at(lag);
+    if (b.size() < 2) continue;
+    double flow = 0.0;
+    for (double x : b) flow += flow_near(x);
+    flow /= static_cast<double>(b.size());
+    if (flow < best_flow) {
+      best_flow = flow;
+      best_lag = lag;
+    }
+  }
+  if (!std::isfinite(best_flow)) return std::nullopt;
+  WaveByWaveOvertopping out;
+  out.lag = best_lag;
+  const std::vector<double> b = bounds_at(best_lag);
+  out.waves = static_cast<int>(b.size()) - 1;
+  const double step = 0.25 * min_volume;
+  for (std::size_t k = 0; k + 1 < b.size(); ++k) {
+    const double v0 = volume_at(gate_t, gate_volume, b[k]), v1 = volume_at(gate_t, gate_volume, b[k + 1]);
+    if (v1 - v0 < 0.5 * min_volume) continue;  // nothing stayed over (or it went back)
+    OvertoppingEvent e{b[k], b[k + 1], v1 - v0};
+    // Inside the wave: when the first water arrived and when the gate reached its final level.
+    bool started = false;
+    for (std::size_t i = 0; i < gate_t.size(); ++i) {
+      if (gate_t[i] <= b[k]) continue;
+      if (gate_t[i] > b[k + 1]) break;
+      if (!started && gate_volume[i] > v0 + step) {
+        e.start = gate_t[i];
+        started = true;
+      }
+      if (gate_volume[i] >= v1 - step) {
+        e.end = gate_t[i];
+        break;
+      }
+    }
+    out.events.push_back(e);
+  }
+  return out;
 }
 
 OvertoppingStatistics overtopping_statistics(const std::vector<OvertoppingEvent>& events, int waves,

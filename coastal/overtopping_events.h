@@ -4,6 +4,7 @@
 // waves N_ow, P_ov = N_ow / N_w, the largest volume V_max and the sampling uncertainty of the mean
 // discharge. Works the same for regular and irregular waves; the caller says how many waves N_w
 // the window held.
+#include <optional>
 #include <vector>
 
 namespace overtop::coastal {
@@ -26,6 +27,33 @@ struct OvertoppingEvent {
 std::vector<OvertoppingEvent> overtopping_events(const std::vector<double>& t, const std::vector<double>& volume,
                                                  double window_start, double window_end, double min_volume,
                                                  double min_gap);
+
+/// Zero-down-crossings of η about its mean over [from, to], linearly interpolated between samples,
+/// in time order (non-finite samples are skipped).
+std::vector<double> zero_down_crossings(const std::vector<double>& t, const std::vector<double>& eta, double from,
+                                        double to);
+
+/// Events tied to waves, as a laboratory attributes each jump of its overtopping tank to the
+/// incident wave that made it: the window is cut into waves at the toe gauge's zero-down-crossings,
+/// moved by the lag at which the gate is quietest (the crossing at the toe and the overtopping at
+/// the crest are a fraction of a period apart, which depends on the structure); each complete
+/// wave's event is the gate's net rise across it, kept when it is at least min_volume / 2. One
+/// wave's overtopping that arrives in spurts of particles is one event, so N_ow ≤ N_w always
+/// holds, which a pause rule (overtopping_events) cannot promise.
+struct WaveByWaveOvertopping {
+  std::vector<OvertoppingEvent> events;  ///< at most one per wave
+  int waves = 0;                         ///< complete waves in the window: N_w for P_ov
+  double lag = 0.0;                      ///< s, from the toe's crossings to the waves' bounds at the gate
+};
+
+/// nullopt when the toe record gives fewer than two wave bounds inside the window. `mean_period`
+/// (T_m, s) sets the lag's search range [0, T_m) and the reach T_m/4 of the quiet test.
+std::optional<WaveByWaveOvertopping> wave_by_wave_overtopping(const std::vector<double>& gate_t,
+                                                              const std::vector<double>& gate_volume,
+                                                              const std::vector<double>& toe_t,
+                                                              const std::vector<double>& toe_eta,
+                                                              double window_start, double window_end,
+                                                              double min_volume, double mean_period);
 
 struct OvertoppingStatistics {
   int waves = 0;              // N_w, as given

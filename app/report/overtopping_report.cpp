@@ -31,7 +31,12 @@ void append_events_markdown(std::ostringstream& s, const OvertoppingReport& r) {
   s << "| waves N_w | " << r.waves << " (T_m = " << number(r.mean_wave_period) << " s: " << r.waves_source << ") |\n"
     << "| mean q ± 1 standard error | " << number(r.mean_q) << " ± " << number(r.q_standard_error) << " m³/s per m |\n"
     << "| overtopping waves N_ow | " << r.statistics.overtopping_waves << " |\n"
-    << "| P_ov = N_ow/N_w | " << number(r.statistics.probability) << " |\n"
+    << "| P_ov = N_ow/N_w | " << number(r.statistics.probability)
+    << (r.events_by_wave ? fmt::format(" (N_w = {} complete waves between the toe gauge's zero-down-crossings, "
+                                       "moved {:.3g} s to where the gate is quietest)",
+                                       r.statistics.waves, r.event_lag)
+                         : std::string())
+    << " |\n"
     << "| V_max | " << number(r.statistics.max_volume) << " m³/m |\n"
     << "| Σ event volumes | " << number(r.statistics.event_volume) << " m³/m (the gate's rise over the window: "
     << number(r.mean_q * (r.window_end - r.window_start)) << " m³/m) |\n";
@@ -183,7 +188,11 @@ nlohmann::json overtopping_json(const OvertoppingReport& r) {
   nlohmann::json volumes = nlohmann::json::array();
   for (const coastal::OvertoppingEvent& e : r.events) volumes.push_back(e.volume);
   j["event_volumes_m3_per_m"] = volumes;
-  j["event_detection"] = {{"min_volume_m3_per_m", r.event_min_volume}, {"min_gap_s", r.event_min_gap}};
+  j["event_detection"] = {{"min_volume_m3_per_m", r.event_min_volume},
+                          {"min_gap_s", r.event_min_gap},
+                          {"method", r.events_by_wave ? "wave_by_wave" : "pause"},
+                          {"lag_s", r.events_by_wave ? nlohmann::json(r.event_lag) : nlohmann::json(nullptr)}};
+  j["event_waves"] = r.statistics.waves;
   const auto distribution = [](const coastal::OvertoppingVolumeDistribution& d, double n_ow) {
     nlohmann::json v;
     v["ok"] = d.ok;
@@ -262,9 +271,13 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
       << "- H is the incident height from the Mansard & Funke (1980) separation when the run has three gauges for "
          "it, otherwise the preset's target height at the paddle; no shoaling correction is made between there "
          "and the toe.\n";
-  s << "- Individual events: an event opens when the gate's cumulative volume has risen by a particle "
-       "(0.9·dr0², m³/m) above its resting level and closes when it has not risen for 0.2·T_m; its volume is "
-       "the net rise, so water that flows back is not counted (an event that nets under half a particle is dropped). The standard error of q treats the N_w waves as "
+  s << "- Individual events, one per wave at most: with a toe gauge the window is cut into waves at its "
+       "zero-down-crossings, moved by the lag (searched over one T_m) at which the gate sees the least flow "
+       "across the cuts, and a wave's event is the gate's net rise across it, kept when it is half a particle "
+       "(0.45·dr0², m³/m) or more; P_ov counts these complete waves as N_w. Without a toe gauge an event opens "
+       "when the gate's cumulative volume has risen by a particle (0.9·dr0²) above its resting level and closes "
+       "when it has not risen for 0.2·T_m, which can split one wave's spurts into several events. Either way "
+       "water that flows back is not counted. The standard error of q treats the N_w waves as "
        "independent (each overtopping with its event's volume or not at all); wave groups correlate successive "
        "waves, so the true sampling uncertainty is larger.\n"
     << "- EurOtop's volume distribution (smooth slopes): P_ov = exp(−(sqrt(−ln 0.02)·Rc/Ru2%)²) with Ru2% from "
@@ -322,7 +335,8 @@ std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& s
                                                        const std::vector<GateRecord>& gates,
                                                        const nlohmann::json& metrics, double end_time,
                                                        const WeggelFormulaSpec& weggel,
-                                                       const coastal::ReflectionReport* reflection) {
+                                                       const coastal::ReflectionReport* reflection,
+                                                       const coastal::GaugeRecord* toe_record) {
   std::vector<OvertoppingReport> reports;
   const bool irregular = spec.waves.type == solver::WaveType::Jonswap;
   if (!spec.structure || !(spec.waves.type == solver::WaveType::Regular || irregular) || !(spec.waves.period > 0.0))
@@ -405,14 +419,27 @@ std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& s
       r.mean_wave_period = mean_period;
       r.waves_source = waves_source;
       // Events: the gate counts whole particles (m/ρ ≈ dr0² each), so one particle that stays over
-      // is the smallest event; one that jitters back and forth nets zero and is dropped. A pause of
-      // 0.2 T_m separates the overtopping of successive waves.
+      // is the smallest event; one that jitters back and forth nets zero and is dropped. With a toe
+      // gauge each wave is one event at most (N_w then counts the complete waves at the toe);
+      // without one a pause of 0.2 T_m separates the overtopping of successive waves.
       r.event_min_volume = 0.9 * spec.dr0 * spec.dr0;
       r.event_min_gap = 0.2 * mean_period;
-      if (length > 0.0)
+      int event_waves = r.waves;
+      const std::optional<coastal::WaveByWaveOvertopping> by_wave =
+          toe_record && length > 0.0
+              ? coastal::wave_by_wave_overtopping(g_rec.t, g_rec.volume, toe_record->t, toe_record->eta,
+                                                  rate.window_start, rate.window_end, r.event_min_volume, mean_period)
+              : std::nullopt;
+      if (by_wave) {
+        r.events = by_wave->events;
+        r.events_by_wave = true;
+        r.event_lag = by_wave->lag;
+        event_waves = by_wave->waves;
+      } else if (length > 0.0) {
         r.events = coastal::overtopping_events(g_rec.t, g_rec.volume, rate.window_start, rate.window_end,
                                                r.event_min_volume, r.event_min_gap);
-      r.statistics = coastal::overtopping_statistics(r.events, r.waves, length);
+      }
+      r.statistics = coastal::overtopping_statistics(r.events, event_waves, length);
       r.q_standard_error = r.statistics.q_standard_error;
       const coastal::EurotopConditions c = eurotop_conditions(toe, g);
       r.eurotop_volumes = coastal::eurotop_volume_distribution(c, r.eurotop.q, mean_period);

@@ -65,6 +65,10 @@ struct OvertoppingReport {
   std::string waves_source;          ///< how N_w was counted
   double q_standard_error = 0.0;     ///< m³/s per m
   double event_min_volume = 0.0, event_min_gap = 0.0;  ///< m³/m, s: the event detection's thresholds
+  /// Events tied to the toe gauge's waves (coastal::wave_by_wave_overtopping), with that lag (s)
+  /// from the toe's crossings to the waves' bounds at the gate; else split by pauses of event_min_gap.
+  bool events_by_wave = false;
+  double event_lag = 0.0;
   std::vector<coastal::OvertoppingEvent> events;
   coastal::OvertoppingStatistics statistics;
   coastal::OvertoppingVolumeDistribution eurotop_volumes;   ///< EurOtop's P_ov and b at EurOtop's q
@@ -103,13 +107,15 @@ std::string overtopping_markdown(const std::vector<OvertoppingReport>& reports, 
 /// Every gate's report for a finished run: the structure and waves from `spec`, the incident
 /// height from `metrics.reflection` when the run has Mansard & Funke gauges (else the target
 /// height); with `reflection` (the separation itself) also the incident spectrum's Hm0, Tp and
-/// T_m-1,0, which JONSWAP runs use as toe conditions. Empty when the case has no
+/// T_m-1,0, which JONSWAP runs use as toe conditions; with `toe` (the toe gauge's record) the
+/// events are counted wave by wave, else split by pauses. Empty when the case has no
 /// overtopping_gate, no structure or neither regular nor JONSWAP waves.
 std::vector<OvertoppingReport> run_overtopping_reports(const solver::CaseSpec& spec,
                                                        const std::vector<GateRecord>& gates,
                                                        const nlohmann::json& metrics, double end_time,
                                                        const WeggelFormulaSpec& weggel,
-                                                       const coastal::ReflectionReport* reflection = nullptr);
+                                                       const coastal::ReflectionReport* reflection = nullptr,
+                                                       const coastal::GaugeRecord* toe = nullptr);
 
 /// The target spectrum's moments of a JONSWAP wave spec over its frequency range (the
 /// deterministic components'): Hm0 (m), T_m-1,0 and T_m02 (s).

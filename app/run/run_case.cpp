@@ -153,7 +153,7 @@ void CaseRun::write_summary(int frames, double wall) const {
   const std::optional<coastal::ReflectionReport> separation = recorder_->reflection_report();
   std::vector<OvertoppingReport> overtopping =
       run_overtopping_reports(spec, recorder_->gate_records(), metrics, state.time, preset_.formulas.weggel,
-                              separation ? &*separation : nullptr);
+                              separation ? &*separation : nullptr, recorder_->toe_record());
   // Each report's window: the mean level at the toe and the paddle's mean position over it
   // (overtopping.md shows them; summary.json's overtopping block below).
   for (OvertoppingReport& r : overtopping) {

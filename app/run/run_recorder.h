@@ -44,6 +44,8 @@ class RunRecorder {
   /// without a paddle), over the output instants in [from, to] (s).
   std::optional<double> toe_mean_level(double from, double to) const;
   std::optional<double> paddle_mean_position(double from, double to) const;
+  /// The toe gauge's record at the output instants (nullptr without one).
+  const coastal::GaugeRecord* toe_record() const { return toe_probe_ ? &toe_record_ : nullptr; }
   /// The toe gauge's name ("" without one).
   const std::string& toe_gauge() const { return toe_gauge_; }
 

@@ -255,6 +255,44 @@ TEST(OvertoppingReport, JonswapRunUsesTheIncidentSpectrumAndCountsEvents) {
   EXPECT_NEAR(4.0 * std::sqrt(m0), 0.08, 0.005 * 0.08);
 }
 
+TEST(OvertoppingReport, WithAToeGaugeEachWaveIsOneEventAtMost) {
+  // Every wave (T = 0.9 s at the toe gauge) sends its water over in two spurts 0.35 s apart: the
+  // pause rule (0.2 T_m = 0.18 s) sees two events a wave, P_ov near 2; tied to the toe's waves,
+  // one each.
+  GateRecord gate{"crest", {}, {}};
+  coastal::GaugeRecord toe;
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 0.02 * k;
+    double v = 0.0;
+    for (double start = 0.5; start < 20.0; start += 0.9)
+      for (double spurt : {0.0, 0.35}) v += 5e-4 * std::clamp((t - start - spurt) / 0.06, 0.0, 1.0);
+    gate.t.push_back(t);
+    gate.volume.push_back(v);
+    toe.t.push_back(t);
+    toe.eta.push_back(0.04 * std::cos(2.0 * M_PI * t / 0.9));
+  }
+  const coastal::ReflectionReport sep = separation();
+  const OvertoppingReport by_pause = run_overtopping_reports(jonswap_case(), {gate}, {}, 20.0, {}, &sep).at(0);
+  EXPECT_FALSE(by_pause.events_by_wave);
+  EXPECT_GT(by_pause.statistics.probability, 1.5);
+  const OvertoppingReport r = run_overtopping_reports(jonswap_case(), {gate}, {}, 20.0, {}, &sep, &toe).at(0);
+  EXPECT_TRUE(r.events_by_wave);
+  const double length = r.window_end - r.window_start;
+  // Complete waves between crossings 0.9 s apart inside the window: one fewer than the crossings.
+  EXPECT_NEAR(r.statistics.waves, length / 0.9, 1.0);
+  EXPECT_EQ(r.statistics.overtopping_waves, r.statistics.waves);
+  EXPECT_DOUBLE_EQ(r.statistics.probability, 1.0);
+  for (const coastal::OvertoppingEvent& e : r.events) EXPECT_NEAR(e.volume, 1e-3, 1e-12);
+  const nlohmann::json j = overtopping_json(r);
+  EXPECT_EQ(j["event_detection"]["method"], "wave_by_wave");
+  EXPECT_TRUE(j["event_detection"]["lag_s"].is_number());
+  EXPECT_EQ(j["event_waves"], r.statistics.waves);
+  EXPECT_EQ(overtopping_json(by_pause)["event_detection"]["method"], "pause");
+  EXPECT_TRUE(overtopping_json(by_pause)["event_detection"]["lag_s"].is_null());
+  const std::string md = overtopping_markdown({r}, "spurts");
+  EXPECT_NE(md.find("complete waves between the toe gauge's zero-down-crossings"), std::string::npos) << md;
+}
+
 TEST(OvertoppingReport, NoOvertoppingIsZerosAndSaysHowManyWaves) {
   GateRecord flat{"crest", {}, {}};
   for (int k = 0; k <= 1000; ++k) {
