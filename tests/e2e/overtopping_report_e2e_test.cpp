@@ -74,6 +74,10 @@ TEST(OvertoppingReportE2E, IrregularRunWritesTheSpectralKeysEventsAndCharts) {
   EXPECT_DOUBLE_EQ(o["wave_period_s"].get<double>(), o["incident_tm10_s"].get<double>());
   EXPECT_GT(o["waves"].get<int>(), 0);
   EXPECT_EQ(o["overtopping_waves"].get<std::size_t>(), o["event_volumes_m3_per_m"].size());
+  // With a toe gauge the events are tied to its waves: never more overtopping waves than waves.
+  EXPECT_EQ(o["event_detection"]["method"], "wave_by_wave") << o["event_detection"].dump();
+  EXPECT_LE(o["overtopping_waves"].get<int>(), o["event_waves"].get<int>());
+  EXPECT_LE(o["overtopping_probability"].get<double>(), 1.0);
   EXPECT_TRUE(o["eurotop_volumes"]["ok"].get<bool>()) << o["eurotop_volumes"].dump();
   for (const char* chart : {"charts/overtopping_crest_volume.png", "charts/overtopping_crest_exceedance.png",
                             "charts/incident_spectrum.png"}) {
