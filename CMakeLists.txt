@@ -37,6 +37,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(fmt REQUIRED)
+find_package(hwy REQUIRED)  # Highway: the SIMD rates pass, dispatched at run time
 
 add_subdirectory(coastal)
 add_subdirectory(solver)

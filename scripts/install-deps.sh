@@ -7,7 +7,7 @@ set -euo pipefail
 # UBSan for clang) is libclang-rt-14-dev, which clang-14 only recommends.
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libeigen3-dev libhwy-dev libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libfmt-dev
   libosmesa6-dev mesa-common-dev libimgui-dev libstb-dev libglfw3-dev libx11-dev libxrandr-dev
   libavcodec-dev libavformat-dev libswscale-dev libavutil-dev

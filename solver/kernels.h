@@ -18,6 +18,9 @@ class Kernel {
   Real h() const { return h_; }
   Real support() const { return 2.0 * h_; }
   KernelKind kind() const { return kind_; }
+  // gradient_factor's constants, for the SIMD rates pass (rates_simd.h).
+  Real inv_h() const { return inv_h_; }
+  Real norm_over_h2() const { return norm_over_h2_; }
 
   Real value(Real r) const {
     const Real q = r * inv_h_;

@@ -39,6 +39,22 @@ class NeighborGrid {
     }
   }
 
+  // The three row ranges [begin[r], end[r]) of for_each_candidate (empty rows: begin = end), for
+  // the SIMD rates pass.
+  void candidate_ranges(const Vec2& x, Index (&begin)[3], Index (&end)[3]) const {
+    const int cx = cell_x(x[0]);
+    const int cy = cell_y(x[1]);
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int y = cy + dy;
+      begin[dy + 1] = end[dy + 1] = 0;
+      if (y < 0 || y >= ny_) continue;
+      const int x0 = std::max(cx - 1, 0);
+      const int x1 = std::min(cx + 1, nx_ - 1);
+      begin[dy + 1] = cell_start_[static_cast<std::size_t>(y * nx_ + x0)];
+      end[dy + 1] = cell_start_[static_cast<std::size_t>(y * nx_ + x1 + 1)];
+    }
+  }
+
   Real cell_size() const { return cell_; }
   // Cells stored: those between the particles' first and last, not the whole [lo, hi].
   std::size_t stored_cells() const { return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_); }

@@ -7,6 +7,7 @@
 #include "density_diffusion.h"
 #include "kernel_correction.h"
 #include "pressure_gradient.h"
+#include "rates_simd.h"
 #include "surface_viscosity.h"
 #include "viscous_term.h"
 #include "wall_boundary.h"
@@ -121,6 +122,49 @@ void WcsphScheme::compute_rates_for(Particles& p) {
     volume_[ui] = p.mass[ui] / p.density[ui];
     if (kDiffusion && is_fluid(p.kind[ui]))
       rho_hydro_[ui] = ctx_.eos.density(rho0 * g * (surface_y_ - p.position[ui][1]));
+  }
+
+  // SIMD over each particle's candidates in the cells find_neighbours sorted them by
+  // (rates_simd.h); the scalar loop over the lists below is the reference it is tested against.
+  if (simd_rates_) {
+    RatesInput in;
+    in.position = p.position.data()->data();
+    in.velocity = p.velocity.data()->data();
+    in.prescribed_velocity = p.prescribed_velocity.data()->data();
+    in.wall_velocity = p.wall_velocity.data()->data();
+    in.mass = p.mass.data();
+    in.density = p.density.data();
+    in.p_over_rho2 = p_over_rho2_.data();
+    in.volume = volume_.data();
+    in.rho_hydro = rho_hydro_.data();
+    in.nu_effective = p.nu_effective.data();
+    in.nu_turbulent = p.nu_turbulent.data();
+    in.correction = kCorrected ? correction_.data()->data() : nullptr;
+    in.kind = p.kind.data();
+    in.grid = &grid_;
+    in.count = n;
+    in.acceleration = p.acceleration.data()->data();
+    in.density_rate = p.density_rate.data();
+    in.gravity_x = ctx_.gravity[0];
+    in.gravity_y = ctx_.gravity[1];
+    in.support2 = ctx_.support2;
+    in.eta2 = ctx_.eta2;
+    in.inv_h = ctx_.kernel.inv_h();
+    in.norm_over_h2 = ctx_.kernel.norm_over_h2();
+    in.h = h;
+    in.c0 = c0;
+    in.alpha = solver_.alpha;
+    in.delta_h_c0 = delta_h_c0;
+    in.nu_water = viscosity_.nu_water;
+    in.wendland = ctx_.kernel.kind() == KernelKind::WendlandC2;
+    in.artificial = kArtificial;
+    in.diffusion = kDiffusion;
+    in.corrected = kCorrected;
+    const Index chunks = (n + kNeighbourChunk - 1) / kNeighbourChunk;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (Index c = 0; c < chunks; ++c)
+      compute_rates_simd(in, c * kNeighbourChunk, std::min<Index>(n, (c + 1) * kNeighbourChunk));
+    return;
   }
 
 #pragma omp parallel for schedule(dynamic, kNeighbourChunk)

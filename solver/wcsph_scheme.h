@@ -22,6 +22,10 @@ class WcsphScheme final : public Scheme {
   void restore_state(StateReader& r) override;
 
   const SphContext& context() const { return ctx_; }
+  /// The rates pass in SIMD (rates_simd.h; the default) or the scalar loop over the lists: the
+  /// same pair terms, the neighbour sum in another order, so the reference the SIMD pass is
+  /// tested against (within rounding).
+  void set_simd_rates(bool on) { simd_rates_ = on; }
 
  private:
   // Everything that depends on the current positions, one stage per line: neighbour search,
@@ -48,6 +52,7 @@ class WcsphScheme final : public Scheme {
   std::vector<Real> p_over_rho2_;  // scratch: p/ρ²
   std::vector<Real> volume_;       // scratch: m/ρ
   std::vector<Eigen::Matrix<Real, 2, 2>> correction_;  // scratch: kernel correction L (when on)
+  bool simd_rates_ = true;
 };
 
 }  // namespace overtop::solver
