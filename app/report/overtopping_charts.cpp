@@ -13,7 +13,7 @@ namespace overtop::app {
 render::ChartSpec cumulative_volume_chart(const OvertoppingReport& r, const GateRecord& gate) {
   render::ChartSpec c;
   c.title = "Overtopping at gate \"" + r.gate + "\": " + std::to_string(r.statistics.overtopping_waves) + " events in " +
-            std::to_string(r.waves) + " waves, q = " + fmt::format("{:.3g}", r.mean_q) + " m³/s per m";
+            std::to_string(r.statistics.waves) + " waves, q = " + fmt::format("{:.3g}", r.mean_q) + " m³/s per m";
   c.x_label = "t [s]";
   c.y_label = "cumulative volume V [m³/m]";
   render::Series v{"gate volume", gate.t, gate.volume, render::SeriesStyle::Line, std::nullopt};
