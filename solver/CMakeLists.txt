@@ -1,4 +1,4 @@
-# The SPH library: Eigen, OpenMP, coastal/ (linear wave theory) and {fmt} (messages) only. No JSON, no GL, no files, no printing.
+# The SPH library: Eigen, OpenMP, Highway (the SIMD rates pass), coastal/ (linear wave theory) and {fmt} (messages) only. No JSON, no GL, no files, no printing.
 file(GLOB OVERTOP_SOLVER_SOURCES CONFIGURE_DEPENDS *.cpp probes/*.cpp)
 add_library(overtop_solver STATIC ${OVERTOP_SOLVER_SOURCES})
 target_include_directories(overtop_solver PUBLIC ${PROJECT_SOURCE_DIR})
