@@ -21,26 +21,9 @@ class NeighborGrid {
   std::vector<Index> build(const std::vector<Vec2>& positions, const Vec2& lo, const Vec2& hi,
                            Real cell_size);
 
-  // Calls f(j) for every particle j in the 3×3 cells around x (a superset of the support),
-  // in a fixed order: cells row by row, particles in index order.
-  template <class F>
-  void for_each_candidate(const Vec2& x, F&& f) const {
-    const int cx = cell_x(x[0]);
-    const int cy = cell_y(x[1]);
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int y = cy + dy;
-      if (y < 0 || y >= ny_) continue;
-      const int x0 = std::max(cx - 1, 0);
-      const int x1 = std::min(cx + 1, nx_ - 1);
-      // Cells of one row are contiguous in the sorted order: one range per row.
-      const Index begin = cell_start_[static_cast<std::size_t>(y * nx_ + x0)];
-      const Index end = cell_start_[static_cast<std::size_t>(y * nx_ + x1 + 1)];
-      for (Index j = begin; j < end; ++j) f(j);
-    }
-  }
-
-  // The three row ranges [begin[r], end[r]) of for_each_candidate (empty rows: begin = end), for
-  // the SIMD rates pass.
+  // The three row ranges [begin[r], end[r]) of particles in the 3×3 cells around x (a superset
+  // of the support; an absent row is empty): the cells of one row are contiguous in the sorted
+  // order, so one range per row.
   void candidate_ranges(const Vec2& x, Index (&begin)[3], Index (&end)[3]) const {
     const int cx = cell_x(x[0]);
     const int cy = cell_y(x[1]);
@@ -53,6 +36,16 @@ class NeighborGrid {
       begin[dy + 1] = cell_start_[static_cast<std::size_t>(y * nx_ + x0)];
       end[dy + 1] = cell_start_[static_cast<std::size_t>(y * nx_ + x1 + 1)];
     }
+  }
+
+  // Calls f(j) for every particle j of candidate_ranges, in a fixed order: cells row by row,
+  // particles in index order.
+  template <class F>
+  void for_each_candidate(const Vec2& x, F&& f) const {
+    Index begin[3], end[3];
+    candidate_ranges(x, begin, end);
+    for (int r = 0; r < 3; ++r)
+      for (Index j = begin[r]; j < end[r]; ++j) f(j);
   }
 
   Real cell_size() const { return cell_; }
