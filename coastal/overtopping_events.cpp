@@ -159,9 +159,8 @@ std::optional<WaveByWaveOvertopping> wave_by_wave_overtopping(const std::vector<
     OvertoppingEvent e{b[k], b[k + 1], v1 - v0};
     // Inside the wave: when the first water arrived and when the gate reached its final level.
     bool started = false;
-    for (std::size_t i = 0; i < gate_t.size(); ++i) {
-      if (gate_t[i] <= b[k]) continue;
-      if (gate_t[i] > b[k + 1]) break;
+    for (auto i = static_cast<std::size_t>(std::upper_bound(gate_t.begin(), gate_t.end(), b[k]) - gate_t.begin());
+         i < gate_t.size() && gate_t[i] <= b[k + 1]; ++i) {
       if (!started && gate_volume[i] > v0 + step) {
         e.start = gate_t[i];
         started = true;

@@ -4,7 +4,7 @@ add_library(overtop_solver STATIC ${OVERTOP_SOLVER_SOURCES})
 target_include_directories(overtop_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(overtop_solver PUBLIC overtop_coastal Eigen3::Eigen OpenMP::OpenMP_CXX
                                      PRIVATE fmt::fmt hwy::hwy overtop_warnings overtop_sanitize)
-# The SIMD rates pass must round as the scalar one: no a·b + c fused into one FMA rounding (the
-# ISO C++ mode already says so; stated here because the bits depend on it).
+# Each pair term of the SIMD rates pass rounds as the scalar loop's (the test compares them): no
+# a·b + c fused into one FMA rounding (the ISO C++ mode already says so; stated because it matters).
 set_source_files_properties(rates_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(overtop_solver INTERFACE overtop_sanitize)
