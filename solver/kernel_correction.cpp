@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "neighbour_sums.h"
+
 namespace overtop::solver {
 
 namespace {
@@ -22,22 +24,8 @@ Mat2 regularised_correction(const Mat2& m, Real min_determinant) {
 
 void compute_kernel_correction(const Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                                Real min_determinant, std::vector<Mat2>& out) {
-  const Index n = static_cast<Index>(p.size());
-  out.resize(p.size());
-#pragma omp parallel for schedule(dynamic, kNeighbourChunk)
-  for (Index i = 0; i < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    if (!is_fluid(p.kind[ui])) {
-      out[ui] = Mat2::Identity();
-      continue;
-    }
-    CorrectionMatrixSum m;
-    for_each_neighbour(p, grid, ctx, i, [&](Index j, const Vec2& rij, Real r) {
-      const auto uj = static_cast<std::size_t>(j);
-      m.add(p.mass[uj] / p.density[uj], rij, ctx.kernel.gradient_factor(r));
-    });
-    out[ui] = regularised_correction(m.matrix(), min_determinant);
-  }
+  // The loop that carries the kernel sum and SPS, with only M_i: the same L to the bit.
+  compute_neighbour_sums<false, false, true>(p, grid, ctx, SpsModel{}, CorrectionTarget{&out, min_determinant});
 }
 
 }  // namespace overtop::solver

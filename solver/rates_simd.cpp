@@ -10,15 +10,15 @@
 #include <algorithm>
 
 #include "solver/rates_simd.h"
+#include "solver/simd_candidates-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace overtop::solver::HWY_NAMESPACE {
-namespace hn = hwy::HWY_NAMESPACE;
 
 namespace {
 
-using D = hn::ScalableTag<double>;
-using DI = hn::RebindToSigned<D>;
+using D = SimdD;
+using DI = SimdDI;
 using V = hn::Vec<D>;
 using M = hn::Mask<D>;
 
@@ -34,8 +34,6 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
   const V support2 = hn::Set(d, in.support2), eta2 = hn::Set(d, in.eta2), inv_h = hn::Set(d, in.inv_h);
   const V norm = hn::Set(d, in.norm_over_h2), zero = hn::Zero(d);
   const V two = hn::Set(d, 2.0), half = hn::Set(d, 0.5), four = hn::Set(d, 4.0);
-  const hn::Rebind<std::uint8_t, D> d8;
-  const hn::Rebind<std::int32_t, D> d32;
   for (Index i = first; i < last; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(in.kind[ui])) {
@@ -64,79 +62,31 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
     in.grid->candidate_ranges({in.position[2 * ui], in.position[2 * ui + 1]}, begin, end);
     for (int row = 0; row < 3; ++row)
       for (Index j0 = begin[row]; j0 < end[row]; j0 += n) {
-        const auto jj = hn::Add(hn::Iota(di, 0), hn::Set(di, j0));
-        const M lanes = hn::FirstN(d, static_cast<std::size_t>(end[row] - j0));
-        V xj, yj, vjx, vjy, pvx, pvy, wvx, wvy, l00, l10, l01, l11, fluid_v;
-        V mj, rhoj, pj_rho2, volj, rho_hydro_j, nu_j;
-        if (j0 + n <= in.count) {
-          const auto uj = static_cast<std::size_t>(j0);
-          hn::LoadInterleaved2(d, in.position + 2 * uj, xj, yj);
-          hn::LoadInterleaved2(d, in.velocity + 2 * uj, vjx, vjy);
-          hn::LoadInterleaved2(d, in.prescribed_velocity + 2 * uj, pvx, pvy);
-          if constexpr (!kArtificial) hn::LoadInterleaved2(d, in.wall_velocity + 2 * uj, wvx, wvy);
-          if constexpr (kCorrected) hn::LoadInterleaved4(d, in.correction + 4 * uj, l00, l10, l01, l11);
-          mj = hn::LoadU(d, in.mass + uj);
-          rhoj = hn::LoadU(d, in.density + uj);
-          pj_rho2 = hn::LoadU(d, in.p_over_rho2 + uj);
-          if constexpr (kDiffusion) {
-            volj = hn::LoadU(d, in.volume + uj);
-            rho_hydro_j = hn::LoadU(d, in.rho_hydro + uj);
-          }
-          if constexpr (!kArtificial) nu_j = hn::LoadU(d, in.nu_effective + uj);
-          fluid_v = hn::PromoteTo(d, hn::PromoteTo(d32, hn::LoadU(d8, reinterpret_cast<const std::uint8_t*>(in.kind) + uj)));
-        } else {
-          const auto jc = hn::Min(jj, hn::Set(di, in.count - 1));
-          const auto j2 = hn::Add(jc, jc), j2y = hn::Add(j2, hn::Set(di, 1));
-          xj = hn::GatherIndex(d, in.position, j2);
-          yj = hn::GatherIndex(d, in.position, j2y);
-          vjx = hn::GatherIndex(d, in.velocity, j2);
-          vjy = hn::GatherIndex(d, in.velocity, j2y);
-          pvx = hn::GatherIndex(d, in.prescribed_velocity, j2);
-          pvy = hn::GatherIndex(d, in.prescribed_velocity, j2y);
-          if constexpr (!kArtificial) {
-            wvx = hn::GatherIndex(d, in.wall_velocity, j2);
-            wvy = hn::GatherIndex(d, in.wall_velocity, j2y);
-          }
-          if constexpr (kCorrected) {
-            const auto j4 = hn::Add(j2, j2);
-            l00 = hn::GatherIndex(d, in.correction, j4);
-            l10 = hn::GatherIndex(d, in.correction, hn::Add(j4, hn::Set(di, 1)));
-            l01 = hn::GatherIndex(d, in.correction, hn::Add(j4, hn::Set(di, 2)));
-            l11 = hn::GatherIndex(d, in.correction, hn::Add(j4, hn::Set(di, 3)));
-          }
-          mj = hn::GatherIndex(d, in.mass, jc);
-          rhoj = hn::GatherIndex(d, in.density, jc);
-          pj_rho2 = hn::GatherIndex(d, in.p_over_rho2, jc);
-          if constexpr (kDiffusion) {
-            volj = hn::GatherIndex(d, in.volume, jc);
-            rho_hydro_j = hn::GatherIndex(d, in.rho_hydro, jc);
-          }
-          if constexpr (!kArtificial) nu_j = hn::GatherIndex(d, in.nu_effective, jc);
-          HWY_ALIGN double f[HWY_MAX_BYTES / 8];
-          for (Index l = 0; l < n; ++l)
-            f[l] = static_cast<double>(static_cast<std::uint8_t>(in.kind[static_cast<std::size_t>(std::min(j0 + l, in.count - 1))]));
-          fluid_v = hn::Load(d, f);
-        }
-        const M fluid_j = hn::Eq(fluid_v, zero);  // ParticleKind::Fluid = 0
+        const CandidateBlock block(j0, in.count);
+        V xj, yj;
+        block.load2(in.position, xj, yj);
         const V rx = hn::Sub(xi, xj), ry = hn::Sub(yi, yj);
         const V r2_raw = hn::Add(hn::Mul(rx, rx), hn::Mul(ry, ry));
-        const M self = hn::RebindMask(d, hn::Eq(jj, hn::Set(di, i)));
+        const M lanes = hn::FirstN(d, static_cast<std::size_t>(end[row] - j0));
+        const M self = hn::RebindMask(d, hn::Eq(block.index(), hn::Set(di, i)));
         const M in_support = hn::AndNot(self, hn::And(lanes, hn::Lt(r2_raw, support2)));
         if (hn::AllFalse(d, in_support)) continue;
+        V vjx, vjy, pvx, pvy, wvx, wvy, l00, l10, l01, l11, volj, rho_hydro_j, nu_j;
+        block.load2(in.velocity, vjx, vjy);
+        block.load2(in.prescribed_velocity, pvx, pvy);
+        if constexpr (!kArtificial) block.load2(in.wall_velocity, wvx, wvy);
+        if constexpr (kCorrected) block.load4(in.correction, l00, l10, l01, l11);
+        const V mj = block.load(in.mass), rhoj = block.load(in.density), pj_rho2 = block.load(in.p_over_rho2);
+        if constexpr (kDiffusion) {
+          volj = block.load(in.volume);
+          rho_hydro_j = block.load(in.rho_hydro);
+        }
+        if constexpr (!kArtificial) nu_j = block.load(in.nu_effective);
+        const M fluid_j = block.fluid(in.kind);
         const V r = hn::Sqrt(r2_raw);
         const V q = hn::Mul(r, inv_h);
-        V f;
-        if constexpr (kWendland) {
-          const V a = hn::Sub(hn::Set(d, 1.0), hn::Mul(half, q));
-          f = hn::Mul(hn::Mul(hn::Mul(hn::Mul(hn::Set(d, -5.0), norm), a), a), a);
-        } else {
-          const V inner = hn::Mul(norm, hn::Add(hn::Set(d, -3.0), hn::Mul(hn::Set(d, 2.25), q)));
-          const V b = hn::Sub(two, q);
-          const V outer = hn::IfThenElse(hn::Gt(r, zero),
-                                         hn::Div(hn::Mul(hn::Mul(hn::Mul(hn::Neg(norm), hn::Set(d, 0.75)), b), b), q), zero);
-          f = hn::IfThenElse(hn::Lt(q, hn::Set(d, 1.0)), inner, outer);
-        }
-        f = hn::IfThenElseZero(in_support, f);  // zero outside: every term below vanishes
+        // Zero outside the support: every term below vanishes there.
+        const V f = hn::IfThenElseZero(in_support, gradient_factor<kWendland>(r, q, norm));
         const V gwx = hn::Mul(rx, f), gwy = hn::Mul(ry, f);
         const V r2 = hn::Mul(r, r);
         const V wx = hn::IfThenElse(fluid_j, vjx, pvx), wy = hn::IfThenElse(fluid_j, vjy, pvy);

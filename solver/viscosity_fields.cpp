@@ -23,10 +23,10 @@ template <bool kKernelSum, bool kSps>
 bool neighbour_sums_with_correction(Particles& p, const NeighborGrid& grid, const SphContext& ctx,
                                     const ViscositySettings& settings, const CorrectionTarget& correction) {
   if (correction.out) {
-    compute_neighbour_sums<kKernelSum, kSps, true>(p, grid, ctx, sps_model(settings), correction);
+    compute_neighbour_sums<kKernelSum, kSps, true>(p, grid, ctx, sps_model(settings), correction, settings.simd);
     return true;
   }
-  compute_neighbour_sums<kKernelSum, kSps>(p, grid, ctx, sps_model(settings));
+  compute_neighbour_sums<kKernelSum, kSps>(p, grid, ctx, sps_model(settings), {}, settings.simd);
   return false;
 }
 

@@ -17,6 +17,9 @@ struct ViscositySettings {
   // Whether a step reads the free-surface fields (surface viscosity, ISPH's p = 0). When none
   // does, the kernel sum is left to update_output_fields: it cost 13 % of a dam-break step.
   bool surface_each_step;
+  // The neighbour sums in SIMD where the grid has lists (neighbour_sums.h); false: the scalar
+  // loop, the reference the tests compare it with.
+  bool simd = true;
 };
 
 ViscositySettings make_viscosity_settings(const CaseSpec& spec);

@@ -22,10 +22,13 @@ class WcsphScheme final : public Scheme {
   void restore_state(StateReader& r) override;
 
   const SphContext& context() const { return ctx_; }
-  /// The rates pass in SIMD (rates_simd.h; the default) or the scalar loop over the lists: the
-  /// same pair terms, the neighbour sum in another order, so the reference the SIMD pass is
-  /// tested against (within rounding).
-  void set_simd_rates(bool on) { simd_rates_ = on; }
+  /// The neighbour passes (neighbour sums, rates) in SIMD (neighbour_sums_simd.h, rates_simd.h;
+  /// the default) or the scalar loops over the lists: the same pair terms, the sums in another
+  /// order, so the reference the SIMD passes are tested against (within rounding).
+  void set_simd(bool on) {
+    simd_rates_ = on;
+    viscosity_.simd = on;
+  }
 
  private:
   // Everything that depends on the current positions, one stage per line: neighbour search,

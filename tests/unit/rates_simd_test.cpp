@@ -51,7 +51,7 @@ struct Rates {
 Rates run(const CaseSpec& spec, bool simd) {
   State state = build_initial_state(spec);
   WcsphScheme scheme(spec, state);
-  scheme.set_simd_rates(simd);
+  scheme.set_simd(simd);
   StepProfile profile;
   for (int k = 0; k < 10; ++k) scheme.step(state, profile);
   return {state.particles.acceleration, state.particles.density_rate};
