@@ -6,5 +6,5 @@ target_link_libraries(overtop_solver PUBLIC overtop_coastal Eigen3::Eigen OpenMP
                                      PRIVATE fmt::fmt hwy::hwy overtop_warnings overtop_sanitize)
 # Each pair term of the SIMD passes rounds as the scalar loops' (the tests compare them): no
 # a·b + c fused into one FMA rounding (the ISO C++ mode already says so; stated because it matters).
-set_source_files_properties(rates_simd.cpp neighbour_sums_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(rates_simd.cpp neighbour_sums_simd.cpp wall_extrapolation_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(overtop_solver INTERFACE overtop_sanitize)

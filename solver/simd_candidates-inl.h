@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "solver/particles.h"
 #include "solver/types.h"
 
 HWY_BEFORE_NAMESPACE();

@@ -57,7 +57,7 @@ StepReport WcsphScheme::step(State& state, StepProfile& profile) {
 void WcsphScheme::evaluate(Particles& p, StepProfile& profile) {
   profile.time(Stage::NeighbourSearch, [&] { find_neighbours(p); });
   profile.time(Stage::EquationOfState, [&] { compute_pressure(p); });
-  profile.time(Stage::WallExtrapolation, [&] { extrapolate_wall_state(p, grid_, ctx_); });
+  profile.time(Stage::WallExtrapolation, [&] { extrapolate_wall_state(p, grid_, ctx_, simd_); });
   // The correction's M_i sums ride in the kernel-sum + SPS loop (same pairs, nothing between
   // that loop and the rates moves a particle or changes a density); a loop of its own only when
   // that loop does not run.
@@ -126,7 +126,7 @@ void WcsphScheme::compute_rates_for(Particles& p) {
 
   // SIMD over each particle's candidates in the cells find_neighbours sorted them by
   // (rates_simd.h); the scalar loop over the lists below is the reference it is tested against.
-  if (simd_rates_) {
+  if (simd_) {
     RatesInput in;
     in.position = p.position.data()->data();
     in.velocity = p.velocity.data()->data();

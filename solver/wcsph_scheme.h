@@ -22,11 +22,11 @@ class WcsphScheme final : public Scheme {
   void restore_state(StateReader& r) override;
 
   const SphContext& context() const { return ctx_; }
-  /// The neighbour passes (neighbour sums, rates) in SIMD (neighbour_sums_simd.h, rates_simd.h;
-  /// the default) or the scalar loops over the lists: the same pair terms, the sums in another
-  /// order, so the reference the SIMD passes are tested against (within rounding).
+  /// The neighbour passes (wall extrapolation, neighbour sums, rates) in SIMD (the default) or
+  /// the scalar loops over the lists: the same pair terms, the sums in another order, so the
+  /// reference the SIMD passes are tested against (within rounding).
   void set_simd(bool on) {
-    simd_rates_ = on;
+    simd_ = on;
     viscosity_.simd = on;
   }
 
@@ -55,7 +55,7 @@ class WcsphScheme final : public Scheme {
   std::vector<Real> p_over_rho2_;  // scratch: p/ρ²
   std::vector<Real> volume_;       // scratch: m/ρ
   std::vector<Eigen::Matrix<Real, 2, 2>> correction_;  // scratch: kernel correction L (when on)
-  bool simd_rates_ = true;
+  bool simd_ = true;
 };
 
 }  // namespace overtop::solver
