@@ -5,14 +5,15 @@ namespace overtop::solver {
 std::vector<Index> NeighborGrid::build(const std::vector<Vec2>& positions, const Vec2& lo,
                                        const Vec2& hi, Real cell_size) {
   has_lists_ = false;
+  kept_at_.clear();
   cell_ = cell_size;
   lo_ = lo;
   // The lattice is the one over [lo, hi] (counted in doubles: a huge domain must not overflow an
   // int), but only the cells from the particles' first to their last are stored: a small tank in
   // a large domain costs what the tank needs. The cells and their row-major order are the same
   // as over the whole lattice, so the sort, and every result, is too.
-  full_[0] = std::max(1.0, std::ceil((hi[0] - lo[0]) / cell_));
-  full_[1] = std::max(1.0, std::ceil((hi[1] - lo[1]) / cell_));
+  full_[0] = std::max(1.0, std::ceil((hi[0] - lo[0]) / (cell_ / kColumns)));
+  full_[1] = std::max(1.0, std::ceil((hi[1] - lo[1]) / (cell_ / kRows)));
   offset_[0] = offset_[1] = 0.0;
   nx_ = ny_ = 1;
   const std::size_t n = positions.size();
@@ -80,21 +81,25 @@ void NeighborGrid::build_lists(const std::vector<Vec2>& x, Real radius) {
       if (j != i && (x[static_cast<std::size_t>(j)] - xi).squaredNorm() < r2) list_[k++] = j;
     });
   }
-  listed_at_ = x;
-  list_radius_ = radius;
+  keep(x, radius);
   has_lists_ = true;
 }
 
-bool NeighborGrid::lists_cover(const std::vector<Vec2>& positions, Real support) const {
-  if (!has_lists_ || positions.size() != listed_at_.size()) return false;
-  const Real half_skin = 0.5 * (list_radius_ - support);
+void NeighborGrid::keep(const std::vector<Vec2>& x, Real radius) {
+  kept_at_ = x;
+  kept_radius_ = radius;
+}
+
+bool NeighborGrid::covers(const std::vector<Vec2>& positions, Real support) const {
+  if (kept_at_.empty() || positions.size() != kept_at_.size()) return false;
+  const Real half_skin = 0.5 * (kept_radius_ - support);
   if (half_skin <= 0.0) return false;
   const Index n = static_cast<Index>(positions.size());
   Real moved2 = 0.0;  // a max: the same whatever the thread count
 #pragma omp parallel for schedule(static) reduction(max : moved2)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    moved2 = std::max(moved2, (positions[ui] - listed_at_[ui]).squaredNorm());
+    moved2 = std::max(moved2, (positions[ui] - kept_at_[ui]).squaredNorm());
   }
   return moved2 < half_skin * half_skin;
 }
@@ -111,8 +116,8 @@ void NeighborGrid::save_state(StateWriter& w) const {
   w.put_vector(cell_index_);
   w.put_vector(list_start_);
   w.put_vector(list_);
-  w.put_vector(listed_at_);
-  w.put(list_radius_);
+  w.put_vector(kept_at_);
+  w.put(kept_radius_);
   w.put(has_lists_);
 }
 
@@ -128,11 +133,11 @@ void NeighborGrid::restore_state(StateReader& r) {
   r.get_vector(cell_index_);
   r.get_vector(list_start_);
   r.get_vector(list_);
-  r.get_vector(listed_at_);
-  r.get(list_radius_);
+  r.get_vector(kept_at_);
+  r.get(kept_radius_);
   r.get(has_lists_);
   if (nx_ < 1 || ny_ < 1 || cell_start_.size() != static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1 ||
-      (has_lists_ && list_start_.size() != listed_at_.size() + 1))
+      (has_lists_ && list_start_.size() != kept_at_.size() + 1) || (!kept_at_.empty() && kept_at_.size() != cell_index_.size()))
     r.fail("inconsistent cell or list sizes");
   for (Index c : cell_start_)
     if (c < 0 || static_cast<std::size_t>(c) > cell_index_.size()) r.fail("a cell start out of range");

@@ -1,7 +1,10 @@
 #pragma once
-// Cell-linked list with cell size = kernel support. Particles are sorted by cell (counting
-// sort), so a cell's particles are one contiguous index range and neighbour loops walk memory
-// in space order.
+// Cell-linked list: cells half a reach (a little more than the kernel support) tall and an
+// eighth of it wide. Particles are sorted by cell (counting sort), so a cell's particles are one
+// contiguous index range and neighbour loops walk memory in space order; a particle's candidates
+// lie in 5 rows of 17 cells, 2.5 by 2.125 reaches (square cells a reach wide gave 3 rows of 3, 3
+// by 3 reaches: the SIMD passes, which try every candidate, took 1.3 times as long a wave step,
+// docs/performance.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -21,20 +24,25 @@ class NeighborGrid {
   std::vector<Index> build(const std::vector<Vec2>& positions, const Vec2& lo, const Vec2& hi,
                            Real cell_size);
 
-  // The three row ranges [begin[r], end[r]) of particles in the 3×3 cells around x (a superset
-  // of the support; an absent row is empty): the cells of one row are contiguous in the sorted
-  // order, so one range per row.
-  void candidate_ranges(const Vec2& x, Index (&begin)[3], Index (&end)[3]) const {
+  // Cells per reach along x and along y; a particle's candidates lie in kRanges rows.
+  static constexpr int kColumns = 8;
+  static constexpr int kRows = 2;
+  static constexpr int kRanges = 2 * kRows + 1;
+
+  // The kRanges row ranges [begin[r], end[r]) of particles in the cells within one reach of x's
+  // cell, rows of 2 kColumns + 1 cells (a superset of the support; an absent row is empty): the
+  // cells of one row are contiguous in the sorted order, so one range per row.
+  void candidate_ranges(const Vec2& x, Index (&begin)[kRanges], Index (&end)[kRanges]) const {
     const int cx = cell_x(x[0]);
     const int cy = cell_y(x[1]);
-    for (int dy = -1; dy <= 1; ++dy) {
+    for (int dy = -kRows; dy <= kRows; ++dy) {
       const int y = cy + dy;
-      begin[dy + 1] = end[dy + 1] = 0;
+      begin[dy + kRows] = end[dy + kRows] = 0;
       if (y < 0 || y >= ny_) continue;
-      const int x0 = std::max(cx - 1, 0);
-      const int x1 = std::min(cx + 1, nx_ - 1);
-      begin[dy + 1] = cell_start_[static_cast<std::size_t>(y * nx_ + x0)];
-      end[dy + 1] = cell_start_[static_cast<std::size_t>(y * nx_ + x1 + 1)];
+      const int x0 = std::max(cx - kColumns, 0);
+      const int x1 = std::min(cx + kColumns, nx_ - 1);
+      begin[dy + kRows] = cell_start_[static_cast<std::size_t>(y * nx_ + x0)];
+      end[dy + kRows] = cell_start_[static_cast<std::size_t>(y * nx_ + x1 + 1)];
     }
   }
 
@@ -42,24 +50,29 @@ class NeighborGrid {
   // particles in index order.
   template <class F>
   void for_each_candidate(const Vec2& x, F&& f) const {
-    Index begin[3], end[3];
+    Index begin[kRanges], end[kRanges];
     candidate_ranges(x, begin, end);
-    for (int r = 0; r < 3; ++r)
+    for (int r = 0; r < kRanges; ++r)
       for (Index j = begin[r]; j < end[r]; ++j) f(j);
   }
 
-  Real cell_size() const { return cell_; }
+  Real cell_size() const { return cell_; }  // the reach: kRows cells' height, kColumns cells' width
   // Cells stored: those between the particles' first and last, not the whole [lo, hi].
   std::size_t stored_cells() const { return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_); }
 
   // Verlet-style lists: for each (sorted) particle, the particles within `radius`, in the
   // candidate order above. Built with a radius a little larger than the support, so the lists
-  // stay complete while particles move, for a step or several (lists_cover).
+  // stay complete while particles move, for a step or several (covers).
   void build_lists(const std::vector<Vec2>& sorted_positions, Real radius);
-  // True while the lists hold every pair of `positions` closer than `support`: they were built
-  // for these particles and none has moved half the skin (radius - support) since. A pair that
-  // close now was closer than support + skin = radius then.
-  bool lists_cover(const std::vector<Vec2>& positions, Real support) const;
+  // Without lists: records the positions the cells were sorted by, so that covers() tells when
+  // the candidates stop being a superset (the cells are `radius` = the reach across).
+  void keep(const std::vector<Vec2>& sorted_positions, Real radius);
+  // True while the lists, or the candidate cells, hold every pair of `positions` closer than
+  // `support`: they were built or kept for these particles and none has moved half the skin
+  // (radius - support) since. A pair that close now was closer than support + skin = radius then,
+  // and a candidate of i then is one of i's candidates now, since i's cell is its cell of then
+  // or a neighbour of it and the rows reach one radius beyond.
+  bool covers(const std::vector<Vec2>& positions, Real support) const;
   // build() drops the lists; a scheme that does not build them walks the cells instead.
   bool has_lists() const { return has_lists_; }
   template <class F>
@@ -77,7 +90,7 @@ class NeighborGrid {
   // The cell of coordinate v along axis d in the whole [lo, hi] lattice, clamped to it (a
   // non-finite v to its first cell), then among the stored cells.
   double lattice_cell(Real v, int d) const {
-    const double c = std::floor((v - lo_[d]) / cell_);
+    const double c = std::floor((v - lo_[d]) / (cell_ / (d == 0 ? kColumns : kRows)));
     return c >= 0.0 ? std::min(c, full_[d] - 1.0) : 0.0;
   }
   int cell_x(Real x) const { return static_cast<int>(std::clamp(lattice_cell(x, 0) - offset_[0], 0.0, double(nx_ - 1))); }
@@ -95,8 +108,8 @@ class NeighborGrid {
   // neighbours each stays far below 2^32, and the offsets are 4 of the bytes every particle costs.
   std::vector<std::uint32_t> list_start_;
   std::vector<Index> list_;
-  std::vector<Vec2> listed_at_;  // the positions the lists were built for
-  Real list_radius_ = 0.0;
+  std::vector<Vec2> kept_at_;  // the positions the lists were built, or the cells kept, for
+  Real kept_radius_ = 0.0;
   bool has_lists_ = false;
 };
 

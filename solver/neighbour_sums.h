@@ -3,9 +3,9 @@
 // detection), the SPS velocity gradient and the kernel correction's M_i, any of them in one loop,
 // since they read the same pairs (as two loops the first two made a wave step half as costly
 // again; the correction's own loop was a fifth of a step: docs/performance.md). Each sum is the
-// one its own loop makes, in the same pair order, so the fields are the same to the bit. Where
-// the grid has lists the pairs are summed in SIMD (neighbour_sums_simd.h), in the order of the
-// lanes; `simd` = false keeps the scalar loop, the reference the SIMD pass is tested against.
+// one its own loop makes, in the same pair order, so the fields are the same to the bit. The
+// pairs are summed in SIMD (neighbour_sums_simd.h), in the order of the lanes; `simd` = false
+// keeps the scalar loop, the reference the SIMD pass is tested against.
 #include <algorithm>
 
 #include "kernel_correction.h"
@@ -83,7 +83,7 @@ void compute_neighbour_sums(P& p, const NeighborGrid& grid, const SphContext& ct
   const Index n = static_cast<Index>(p.size());
   const Real l2 = (sps.cs * ctx.dr0) * (sps.cs * ctx.dr0);
   if constexpr (kCorrection) correction.out->resize(p.size());
-  if (simd && grid.has_lists()) return compute_neighbour_sums_in_simd<kKernelSum, kSps, kCorrection>(p, grid, ctx, sps, correction);
+  if (simd) return compute_neighbour_sums_in_simd<kKernelSum, kSps, kCorrection>(p, grid, ctx, sps, correction);
 #pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);

@@ -34,9 +34,9 @@ void sums_contiguous(const NeighbourSumsInput& in, Index first, Index last, Neig
     V lambda = zero, divergence = zero, g00 = zero, g10 = zero, g01 = zero, g11 = zero;
     V wall = infinity, mxx = zero, mxy = zero, myy = zero;
     std::size_t count = 0;
-    Index begin[3], end[3];
+    Index begin[NeighborGrid::kRanges], end[NeighborGrid::kRanges];
     in.grid->candidate_ranges({in.position[2 * ui], in.position[2 * ui + 1]}, begin, end);
-    for (int row = 0; row < 3; ++row)
+    for (int row = 0; row < NeighborGrid::kRanges; ++row)
       for (Index j0 = begin[row]; j0 < end[row]; j0 += n) {
         const CandidateBlock block(j0, in.count);
         V xj, yj;

@@ -2,8 +2,8 @@
 // The neighbour sums before the forces (neighbour_sums.h: kernel sum, SPS velocity gradient and
 // wall distance, kernel correction's M_i) in SIMD, lanes over each particle's contiguous
 // candidates as the rates pass (rates_simd.h): the same pair terms, summed lane by lane and the
-// lanes added at the end, so the sums differ from the scalar loop's in the last bits. Valid where
-// the grid's lists are (the candidates are a superset of the lists while they are kept).
+// lanes added at the end, so the sums differ from the scalar loop's in the last bits. Valid while
+// the grid covers the particles (NeighborGrid::covers).
 #include "neighbor_grid.h"
 #include "particles.h"
 #include "types.h"

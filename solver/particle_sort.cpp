@@ -17,7 +17,10 @@ std::vector<Index> sort_particles(Particles& p, NeighborGrid& grid, const GridBo
                                   NeighbourLists lists) {
   std::vector<Index> order = grid.build(p.position, bounds.lo, bounds.hi, bounds.cell);
   p.permute(order);
-  if (lists == NeighbourLists::Build) grid.build_lists(p.position, bounds.cell);
+  if (lists == NeighbourLists::Build)
+    grid.build_lists(p.position, bounds.cell);
+  else
+    grid.keep(p.position, bounds.cell);
   return order;
 }
 

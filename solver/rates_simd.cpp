@@ -58,9 +58,9 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
       li11 = hn::Set(d, in.correction[4 * ui + 3]);
     }
     V ax = zero, ay = zero, drho = zero;
-    Index begin[3], end[3];
+    Index begin[NeighborGrid::kRanges], end[NeighborGrid::kRanges];
     in.grid->candidate_ranges({in.position[2 * ui], in.position[2 * ui + 1]}, begin, end);
-    for (int row = 0; row < 3; ++row)
+    for (int row = 0; row < NeighborGrid::kRanges; ++row)
       for (Index j0 = begin[row]; j0 < end[row]; j0 += n) {
         const CandidateBlock block(j0, in.count);
         V xj, yj;

@@ -55,7 +55,7 @@ void extrapolate_in_simd(Particles& p, const NeighborGrid& grid, const SphContex
 }  // namespace
 
 void extrapolate_wall_state(Particles& p, const NeighborGrid& grid, const SphContext& ctx, bool simd) {
-  if (simd && grid.has_lists()) return extrapolate_in_simd(p, grid, ctx);
+  if (simd) return extrapolate_in_simd(p, grid, ctx);
   const Index n = static_cast<Index>(p.size());
 #pragma omp parallel for schedule(dynamic, kNeighbourChunk)
   for (Index i = 0; i < n; ++i) {

@@ -5,8 +5,8 @@
 
 namespace overtop::solver {
 
-// Sets pressure, density and the ghost (no-slip) velocity of every wall particle. Where the grid
-// has lists the sums run in SIMD (wall_extrapolation_simd.h); `simd` = false keeps the scalar
+// Sets pressure, density and the ghost (no-slip) velocity of every wall particle. The sums run
+// in SIMD (wall_extrapolation_simd.h); `simd` = false keeps the scalar
 // loop, the reference the tests compare it with.
 void extrapolate_wall_state(Particles& p, const NeighborGrid& grid, const SphContext& ctx, bool simd = true);
 

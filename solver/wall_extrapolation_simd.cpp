@@ -27,9 +27,9 @@ void wall_sums_contiguous(const WallSumsInput& in, Index first, Index last, Wall
     if (is_fluid(in.kind[ui])) continue;
     const V xi = hn::Set(d, in.position[2 * ui]), yi = hn::Set(d, in.position[2 * ui + 1]);
     V w_sum = zero, p_sum = zero, ux_sum = zero, uy_sum = zero, rx_sum = zero, ry_sum = zero;
-    Index begin[3], end[3];
+    Index begin[NeighborGrid::kRanges], end[NeighborGrid::kRanges];
     in.grid->candidate_ranges({in.position[2 * ui], in.position[2 * ui + 1]}, begin, end);
-    for (int row = 0; row < 3; ++row)
+    for (int row = 0; row < NeighborGrid::kRanges; ++row)
       for (Index j0 = begin[row]; j0 < end[row]; j0 += n) {
         const CandidateBlock block(j0, in.count);
         const auto fluid = hn::And(block.fluid(in.kind), hn::FirstN(d, static_cast<std::size_t>(end[row] - j0)));

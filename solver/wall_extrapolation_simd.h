@@ -2,7 +2,7 @@
 // The Adami wall extrapolation's sums over fluid neighbours (wall_boundary.h) in SIMD, lanes over
 // each wall particle's contiguous candidates as the rates pass (rates_simd.h): the same pair
 // terms summed lane by lane, so the sums differ from the scalar loop's in the last bits. Valid
-// where the grid's lists are.
+// while the grid covers the particles (NeighborGrid::covers).
 #include "neighbor_grid.h"
 #include "particles.h"
 #include "types.h"

@@ -15,12 +15,10 @@
 namespace overtop::solver {
 
 namespace {
-// Lists for every WCSPH step, since they are kept over steps (find_neighbours). Walking the cells
-// paid for the Verlet runs (two neighbour loops a step) only while the lists were rebuilt every
-// step: with them kept, `overtop run cases/dam_break_1m.json --set duration=0.02 --threads 1` took
-// 3.36 s of CPU against 4.86 s walking the cells (the neighbour search 0.1 against 1.05 ms a
-// step, the rates 7.8 against 10.1 ms: a walk tries 3.5 candidates per neighbour).
-constexpr NeighbourLists kLists = NeighbourLists::Build;
+// No lists: the passes run in SIMD over each particle's candidate cells (rates_simd.h), kept over
+// steps while they cover every pair. The lists, 4 bytes a pair, were ≈ 250 of the 430 bytes a
+// particle cost (docs/performance.md); only the scalar reference loops walk the cells instead.
+constexpr NeighbourLists kLists = NeighbourLists::None;
 }  // namespace
 
 WcsphScheme::WcsphScheme(const CaseSpec& spec, const State& initial)
@@ -125,7 +123,7 @@ void WcsphScheme::compute_rates_for(Particles& p) {
   }
 
   // SIMD over each particle's candidates in the cells find_neighbours sorted them by
-  // (rates_simd.h); the scalar loop over the lists below is the reference it is tested against.
+  // (rates_simd.h); the scalar loop below is the reference it is tested against.
   if (simd_) {
     RatesInput in;
     in.position = p.position.data()->data();
@@ -217,13 +215,13 @@ void WcsphScheme::compute_rates_for(Particles& p) {
   }
 }
 
-// The particles are sorted and the lists rebuilt only when the lists may miss a pair
-// (NeighborGrid::lists_cover), checked before each evaluation, the symplectic mid-point included.
-// A rebuild cost a fifth of a wave step; the fastest particle sets how many steps one lasts (on
-// the 1 cm Grilli run, 27 at the median and 5 at the least). An evaluation visits the same pairs
-// as with lists rebuilt every step, perhaps in another order.
+// The particles are sorted only when the cells may miss a pair (NeighborGrid::covers), checked
+// before each evaluation, the symplectic mid-point included. A rebuild (then with lists) cost a
+// fifth of a wave step; the fastest particle sets how many steps one lasts (on the 1 cm Grilli
+// run, 27 at the median and 5 at the least). An evaluation visits the same pairs as with a sort
+// every step, perhaps in another order.
 void WcsphScheme::find_neighbours(Particles& p) {
-  if (grid_.lists_cover(p.position, ctx_.kernel.support())) return;
+  if (grid_.covers(p.position, ctx_.kernel.support())) return;
   sort_particles(p, grid_, bounds_, kLists);
 }
 

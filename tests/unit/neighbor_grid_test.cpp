@@ -122,7 +122,7 @@ TEST(NeighborGrid, CellWalkMatchesListsAfterSmallMoves) {
   EXPECT_GT(pairs, 20 * p.size());  // the test sees real neighbourhoods
 }
 
-// WCSPH keeps its lists over several steps while lists_cover holds: until then every pair
+// WCSPH keeps its lists over several steps while covers holds: until then every pair
 // closer than the support must be in them, and a move of half the skin must end it.
 TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
   std::mt19937 rng(3);
@@ -132,7 +132,7 @@ TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
   const Real half_skin = 0.5 * (bounds.cell - support);
   NeighborGrid grid;
   sort_particles(p, grid, bounds, NeighbourLists::Build);
-  ASSERT_TRUE(grid.lists_cover(p.position, support));
+  ASSERT_TRUE(grid.covers(p.position, support));
 
   // Every particle moves 0.99 of half the skin, in a random direction: pairs moving head-on
   // close by almost the whole skin, the worst case the lists must still hold.
@@ -142,7 +142,7 @@ TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
     const Real a = angle(rng);
     x += 0.99 * half_skin * Vec2(std::cos(a), std::sin(a));
   }
-  ASSERT_TRUE(grid.lists_cover(p.position, support));
+  ASSERT_TRUE(grid.covers(p.position, support));
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     std::set<Index> listed, brute;
@@ -157,12 +157,46 @@ TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
   // One particle past half the skin, or a particle fewer, and the lists no longer cover.
   std::vector<Vec2> one_far = built;
   one_far[1234] += Vec2(1.01 * half_skin, 0.0);
-  EXPECT_FALSE(grid.lists_cover(one_far, support));
+  EXPECT_FALSE(grid.covers(one_far, support));
   std::vector<Vec2> fewer(built.begin(), built.end() - 1);
-  EXPECT_FALSE(grid.lists_cover(fewer, support));
+  EXPECT_FALSE(grid.covers(fewer, support));
   // A new build drops them.
   grid.build(built, bounds.lo, bounds.hi, bounds.cell);
-  EXPECT_FALSE(grid.lists_cover(built, support));
+  EXPECT_FALSE(grid.covers(built, support));
+}
+
+// Without lists (WCSPH) the SIMD passes try the candidates of each particle's cell of now among
+// the particles as they were sorted: while covers holds, they too must hold every pair closer
+// than the support.
+TEST(NeighborGrid, CandidatesCoverEveryPairUntilAParticleMovesHalfTheSkin) {
+  std::mt19937 rng(5);
+  Particles p = random_fluid(3000, 5);
+  const Real support = 0.02;
+  const GridBounds bounds = grid_bounds(p, Vec2(0, 0), Vec2(0.5, 0.25), support);
+  const Real half_skin = 0.5 * (bounds.cell - support);
+  NeighborGrid grid;
+  sort_particles(p, grid, bounds, NeighbourLists::None);
+  ASSERT_FALSE(grid.has_lists());
+  ASSERT_TRUE(grid.covers(p.position, support));
+  std::uniform_real_distribution<Real> angle(0.0, 2.0 * 3.141592653589793);
+  for (auto& x : p.position) {
+    const Real a = angle(rng);
+    x += 0.99 * half_skin * Vec2(std::cos(a), std::sin(a));
+  }
+  ASSERT_TRUE(grid.covers(p.position, support));
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::set<Index> candidates, brute;
+    grid.for_each_candidate(p.position[i], [&](Index j) { candidates.insert(j); });
+    for (std::size_t j = 0; j < p.size(); ++j)
+      if (j != i && (p.position[j] - p.position[i]).norm() < support) brute.insert(static_cast<Index>(j));
+    ASSERT_TRUE(std::includes(candidates.begin(), candidates.end(), brute.begin(), brute.end())) << "particle " << i;
+    pairs += brute.size();
+  }
+  EXPECT_GT(pairs, 20 * p.size());  // real neighbourhoods
+  std::vector<Vec2> one_far = p.position;
+  one_far[17] += Vec2(0.0, 2.0 * half_skin);
+  EXPECT_FALSE(grid.covers(one_far, support));
 }
 
 // A small tank in a large domain: the grid stores the cells the particles span, not the domain's
@@ -174,13 +208,15 @@ TEST(NeighborGrid, StoresOnlyTheCellsTheParticlesSpanAndSortsAsTheWholeLattice) 
     NeighborGrid grid;
     const Vec2 lo(-half, -half), hi(half, half);
     const std::vector<Index> order = grid.build(p.position, lo, hi, cell);
-    EXPECT_LE(grid.stored_cells(), static_cast<std::size_t>(18 * 10)) << half;  // 0.5 x 0.25 m in 3 cm cells
+    // 0.5 x 0.25 m in cells 3/kRows cm tall, 3/kColumns cm wide
+    EXPECT_LE(grid.stored_cells(), static_cast<std::size_t>(18 * NeighborGrid::kColumns * 10 * NeighborGrid::kRows)) << half;
     // Row-major over the whole lattice, stable: what the grid gave before it was cropped.
     std::vector<Index> expected(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) expected[i] = static_cast<Index>(i);
     auto key = [&](Index i) {
       const Vec2& x = p.position[static_cast<std::size_t>(i)];
-      return std::pair{std::floor((x[1] - lo[1]) / cell), std::floor((x[0] - lo[0]) / cell)};
+      return std::pair{std::floor((x[1] - lo[1]) / (cell / NeighborGrid::kRows)),
+                       std::floor((x[0] - lo[0]) / (cell / NeighborGrid::kColumns))};
     };
     std::stable_sort(expected.begin(), expected.end(), [&](Index a, Index b) { return key(a) < key(b); });
     if (half < 1e6) {  // at 1e40 one cell is wider than the tank
