@@ -33,18 +33,16 @@ std::vector<Index> NeighborGrid::build(const std::vector<Vec2>& positions, const
   }
   const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
 
-  cell_index_.resize(n);
-  cell_start_.assign(cells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    cell_index_[i] = cell_of(positions[i]);
-    ++cell_start_[static_cast<std::size_t>(cell_index_[i]) + 1];
-  }
-  for (std::size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
-
+  // Counting sort with no per-particle or per-cell scratch (the cells are many and small, and the
+  // grid's memory counts per particle): counts at [c + 2], prefix sums, then [c + 1] is cell c's
+  // fill pointer, which ends at the start of cell c + 1, so the array ends as the cell starts.
+  cell_start_.assign(cells + 2, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[static_cast<std::size_t>(cell_of(positions[i])) + 2];
+  for (std::size_t c = 2; c < cells + 2; ++c) cell_start_[c] += cell_start_[c - 1];
   std::vector<Index> order(n);
-  std::vector<Index> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i)
-    order[static_cast<std::size_t>(fill[static_cast<std::size_t>(cell_index_[i])]++)] = static_cast<Index>(i);
+    order[static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(cell_of(positions[i])) + 1]++)] = static_cast<Index>(i);
+  cell_start_.pop_back();
   return order;
 }
 
@@ -113,7 +111,6 @@ void NeighborGrid::save_state(StateWriter& w) const {
   w.put(nx_);
   w.put(ny_);
   w.put_vector(cell_start_);
-  w.put_vector(cell_index_);
   w.put_vector(list_start_);
   w.put_vector(list_);
   w.put_vector(kept_at_);
@@ -130,17 +127,17 @@ void NeighborGrid::restore_state(StateReader& r) {
   r.get(nx_);
   r.get(ny_);
   r.get_vector(cell_start_);
-  r.get_vector(cell_index_);
   r.get_vector(list_start_);
   r.get_vector(list_);
   r.get_vector(kept_at_);
   r.get(kept_radius_);
   r.get(has_lists_);
   if (nx_ < 1 || ny_ < 1 || cell_start_.size() != static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_) + 1 ||
-      (has_lists_ && list_start_.size() != kept_at_.size() + 1) || (!kept_at_.empty() && kept_at_.size() != cell_index_.size()))
+      (has_lists_ && list_start_.size() != kept_at_.size() + 1) || cell_start_.front() != 0 ||
+      (!kept_at_.empty() && kept_at_.size() != static_cast<std::size_t>(cell_start_.back())))
     r.fail("inconsistent cell or list sizes");
   for (Index c : cell_start_)
-    if (c < 0 || static_cast<std::size_t>(c) > cell_index_.size()) r.fail("a cell start out of range");
+    if (c < 0 || c > cell_start_.back()) r.fail("a cell start out of range");
   if (has_lists_)
     for (std::uint32_t k : list_start_)
       if (k > list_.size()) r.fail("a list start out of range");

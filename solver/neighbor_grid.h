@@ -25,7 +25,7 @@ class NeighborGrid {
                            Real cell_size);
 
   // Cells per reach along x and along y; a particle's candidates lie in kRanges rows.
-  static constexpr int kColumns = 8;
+  static constexpr int kColumns = 4;
   static constexpr int kRows = 2;
   static constexpr int kRanges = 2 * kRows + 1;
 
@@ -103,7 +103,6 @@ class NeighborGrid {
   double offset_[2] = {0.0, 0.0};  // the first stored cell along x and y
   int nx_ = 1, ny_ = 1;            // cells stored: from the particles' first to their last
   std::vector<Index> cell_start_;  // size nx*ny + 1
-  std::vector<int> cell_index_;
   // size n + 1. 32 bits: at most 5e6 particles (spec_check's kMaxParticles) with a few dozen
   // neighbours each stays far below 2^32, and the offsets are 4 of the bytes every particle costs.
   std::vector<std::uint32_t> list_start_;

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <new>
-#include <type_traits>
 
 namespace overtop::solver {
 
@@ -49,17 +47,23 @@ void Particles::add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind
 }
 
 void Particles::permute(const std::vector<Index>& order) {
-  // One scratch buffer for every field, as wide as the widest element: per-type buffers held
-  // 33 B per particle for good (peak RSS per particle is a target of the speed issue).
-  static thread_local std::vector<std::byte> scratch;
-  scratch.resize(order.size() * sizeof(Vec2));
-  for_each_field(*this, [&order](auto& v) {
-    using T = typename std::decay_t<decltype(v)>::value_type;
-    static_assert(std::is_trivially_destructible_v<T> && sizeof(T) <= sizeof(Vec2) &&
-                  alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__);
-    T* gathered = reinterpret_cast<T*>(scratch.data());
-    for (std::size_t i = 0; i < order.size(); ++i) new (gathered + i) T(v[static_cast<std::size_t>(order[i])]);
-    std::copy(gathered, gathered + order.size(), v.begin());
+  // In place, cycle by cycle: a gathered copy held the widest field's 16 B per particle for good
+  // (peak RSS per particle is a target of the speed issue); the marks cost one bit.
+  std::vector<bool> placed(order.size());
+  for_each_field(*this, [&](auto& v) {
+    std::fill(placed.begin(), placed.end(), false);
+    for (std::size_t start = 0; start < order.size(); ++start) {
+      if (placed[start]) continue;
+      const auto first = v[start];
+      std::size_t i = start;
+      for (auto from = static_cast<std::size_t>(order[i]); from != start; from = static_cast<std::size_t>(order[i])) {
+        v[i] = v[from];
+        placed[i] = true;
+        i = from;
+      }
+      v[i] = first;
+      placed[i] = true;
+    }
   });
 }
 

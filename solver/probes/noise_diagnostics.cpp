@@ -36,7 +36,8 @@ NoiseMetrics measure_noise(const State& state, const SphContext& ctx, const Nois
   NoiseMetrics m;
   if (p.size() == 0) return m;
 
-  // A private grid over a sorted copy of the positions: the state itself stays untouched.
+  // A private grid, read through its sort order: the state itself stays untouched (and no sorted
+  // copy is made: a record is when a run's memory peaks).
   Vec2 lo = p.position[0], hi = p.position[0];
   for (const Vec2& x : p.position) {
     lo = lo.cwiseMin(x);
@@ -44,8 +45,6 @@ NoiseMetrics measure_noise(const State& state, const SphContext& ctx, const Nois
   }
   NeighborGrid grid;
   const std::vector<Index> order = grid.build(p.position, lo, hi, ctx.kernel.support());
-  std::vector<Vec2> sorted(p.size());
-  for (std::size_t k = 0; k < p.size(); ++k) sorted[k] = p.position[static_cast<std::size_t>(order[k])];
 
   const Real p_scale = ctx.eos.rho0() * ctx.gravity.norm() * settings.reference_depth;
   Real sum_u2 = 0.0, sum_p2 = 0.0;
@@ -66,7 +65,7 @@ NoiseMetrics measure_noise(const State& state, const SphContext& ctx, const Nois
     grid.for_each_candidate(xi, [&](Index k) {
       const auto j = static_cast<std::size_t>(order[static_cast<std::size_t>(k)]);
       if (j == i) return;
-      const Vec2 d = sorted[static_cast<std::size_t>(k)] - xi;
+      const Vec2 d = p.position[j] - xi;
       const Real r2 = d.squaredNorm();
       if (r2 >= ctx.support2) return;
       ++count;
