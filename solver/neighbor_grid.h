@@ -1,10 +1,11 @@
 #pragma once
-// Cell-linked list: cells half a reach (a little more than the kernel support) tall and an
-// eighth of it wide. Particles are sorted by cell (counting sort), so a cell's particles are one
+// Cell-linked list: cells half a reach (a little more than the kernel support) tall and a
+// quarter of it wide. Particles are sorted by cell (counting sort), so a cell's particles are one
 // contiguous index range and neighbour loops walk memory in space order; a particle's candidates
-// lie in 5 rows of 17 cells, 2.5 by 2.125 reaches (square cells a reach wide gave 3 rows of 3, 3
-// by 3 reaches: the SIMD passes, which try every candidate, took 1.3 times as long a wave step,
-// docs/performance.md).
+// lie in 5 rows of 9 cells, 2.5 by 2.25 reaches. Square cells a reach wide (3 rows of 3, 3 by 3
+// reaches) made the SIMD passes, which try every candidate, take 1.3 times as long a wave step;
+// cells an eighth of a reach wide were 8 % faster again but their starts cost 62 B a particle
+// on the dam break's mostly dry box (docs/performance.md).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

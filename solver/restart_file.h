@@ -13,7 +13,7 @@
 namespace overtop::solver {
 
 /// Bumped whenever what any save_state writes changes: an older file is then refused.
-inline constexpr std::uint32_t kRestartFormatVersion = 3;  // 2: the absorber's filter state (issue 25); 3: grid cells an eighth of a reach wide, half tall
+inline constexpr std::uint32_t kRestartFormatVersion = 3;  // 2: the absorber's filter state (issue 25); 3: grid cells a quarter reach wide, half tall
 
 struct RestartContents {
   std::uint64_t case_hash = 0;
