@@ -43,6 +43,15 @@ class CandidateBlock {
     const SimdD d;
     return contiguous_ ? hn::LoadU(d, a + j0_) : hn::GatherIndex(d, a, clamped_);
   }
+  // As load, reading only the lanes of `m` (the others zero): for arrays other threads write at
+  // the lanes left out. The gather reads lane `own` there instead, a particle only this thread
+  // writes.
+  hn::Vec<SimdD> load_only(hn::Mask<SimdD> m, const double* a, Index own) const {
+    const SimdD d;
+    if (contiguous_) return hn::MaskedLoad(m, d, a + j0_);
+    const auto j = hn::IfThenElse(hn::RebindMask(SimdDI(), m), clamped_, hn::Set(SimdDI(), own));
+    return hn::IfThenElseZero(m, hn::GatherIndex(d, a, j));
+  }
   void load2(const double* a, hn::Vec<SimdD>& x, hn::Vec<SimdD>& y) const {
     const SimdD d;
     if (contiguous_) return hn::LoadInterleaved2(d, a + 2 * j0_, x, y);

@@ -43,9 +43,10 @@ void wall_sums_contiguous(const WallSumsInput& in, Index first, Index last, Wall
         const V w = hn::IfThenElseZero(pairs, kernel_value<kWendland>(hn::Mul(hn::Sqrt(r2), inv_h), norm));
         V ux, uy;
         block.load2(in.velocity, ux, uy);
-        const V rho = block.load(in.density);
+        // Wall lanes are not read: other threads are writing those walls' pressure and density.
+        const V rho = block.load_only(pairs, in.density, i);
         w_sum = hn::Add(w_sum, w);
-        p_sum = hn::Add(p_sum, hn::Mul(block.load(in.pressure), w));
+        p_sum = hn::Add(p_sum, hn::Mul(block.load_only(pairs, in.pressure, i), w));
         ux_sum = hn::Add(ux_sum, hn::Mul(ux, w));
         uy_sum = hn::Add(uy_sum, hn::Mul(uy, w));
         rx_sum = hn::Add(rx_sum, hn::Mul(hn::Mul(rho, rx), w));
