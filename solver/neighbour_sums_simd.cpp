@@ -21,8 +21,6 @@ template <bool kKernelSum, bool kSps, bool kCorrection, bool kWendland>
 void sums_contiguous(const NeighbourSumsInput& in, Index first, Index last, NeighbourSums* out) {
   using V = hn::Vec<SimdD>;
   const SimdD d;
-  const SimdDI di;
-  const auto n = static_cast<Index>(hn::Lanes(d));
   const V support2 = hn::Set(d, in.support2), inv_h = hn::Set(d, in.inv_h);
   const V norm = hn::Set(d, in.norm), norm_over_h2 = hn::Set(d, in.norm_over_h2), zero = hn::Zero(d);
   const V half_dr0 = hn::Set(d, 0.5 * in.dr0), infinity = hn::Set(d, std::numeric_limits<double>::infinity());
@@ -34,19 +32,10 @@ void sums_contiguous(const NeighbourSumsInput& in, Index first, Index last, Neig
     V lambda = zero, divergence = zero, g00 = zero, g10 = zero, g01 = zero, g11 = zero;
     V wall = infinity, mxx = zero, mxy = zero, myy = zero;
     std::size_t count = 0;
-    Index begin[NeighborGrid::kRanges], end[NeighborGrid::kRanges];
-    in.grid->candidate_ranges({in.position[2 * ui], in.position[2 * ui + 1]}, begin, end);
-    for (int row = 0; row < NeighborGrid::kRanges; ++row)
-      for (Index j0 = begin[row]; j0 < end[row]; j0 += n) {
-        const CandidateBlock block(j0, in.count);
-        V xj, yj;
-        block.load2(in.position, xj, yj);
-        const V rx = hn::Sub(xi, xj), ry = hn::Sub(yi, yj);
-        const V r2 = hn::Add(hn::Mul(rx, rx), hn::Mul(ry, ry));
-        const auto lanes = hn::FirstN(d, static_cast<std::size_t>(end[row] - j0));
-        const auto self = hn::RebindMask(d, hn::Eq(block.index(), hn::Set(di, i)));
-        const auto in_support = hn::AndNot(self, hn::And(lanes, hn::Lt(r2, support2)));
-        if (hn::AllFalse(d, in_support)) continue;
+    for_each_candidate_block(*in.grid, in.position[2 * ui], in.position[2 * ui + 1], in.count,
+                             [&](const CandidateBlock& block, hn::Mask<SimdD> lanes) HWY_ATTR __attribute__((always_inline)) {
+        const auto [rx, ry, r2, in_support] = pairs_in_support(block, lanes, in.position, xi, yi, i, support2);
+        if (hn::AllFalse(d, in_support)) return;
         const V r = hn::Sqrt(r2);
         const V q = hn::Mul(r, inv_h);
         // V_j zero outside the support: every term below vanishes there.
@@ -80,7 +69,7 @@ void sums_contiguous(const NeighbourSumsInput& in, Index first, Index last, Neig
           mxy = hn::Add(mxy, hn::Mul(hn::Mul(c, rx), ry));
           myy = hn::Add(myy, hn::Mul(hn::Mul(c, ry), ry));
         }
-      }
+      });
     NeighbourSums& s = out[i - first];
     if constexpr (kKernelSum) {
       s.lambda = hn::GetLane(hn::SumOfLanes(d, lambda));

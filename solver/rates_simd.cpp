@@ -29,8 +29,6 @@ using M = hn::Mask<D>;
 template <bool kArtificial, bool kDiffusion, bool kCorrected, bool kWendland>
 void rates_contiguous(const RatesInput& in, Index first, Index last) {
   const D d;
-  const DI di;
-  const auto n = static_cast<Index>(hn::Lanes(d));
   const V support2 = hn::Set(d, in.support2), eta2 = hn::Set(d, in.eta2), inv_h = hn::Set(d, in.inv_h);
   const V norm = hn::Set(d, in.norm_over_h2), zero = hn::Zero(d);
   const V two = hn::Set(d, 2.0), half = hn::Set(d, 0.5), four = hn::Set(d, 4.0);
@@ -58,19 +56,10 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
       li11 = hn::Set(d, in.correction[4 * ui + 3]);
     }
     V ax = zero, ay = zero, drho = zero;
-    Index begin[NeighborGrid::kRanges], end[NeighborGrid::kRanges];
-    in.grid->candidate_ranges({in.position[2 * ui], in.position[2 * ui + 1]}, begin, end);
-    for (int row = 0; row < NeighborGrid::kRanges; ++row)
-      for (Index j0 = begin[row]; j0 < end[row]; j0 += n) {
-        const CandidateBlock block(j0, in.count);
-        V xj, yj;
-        block.load2(in.position, xj, yj);
-        const V rx = hn::Sub(xi, xj), ry = hn::Sub(yi, yj);
-        const V r2_raw = hn::Add(hn::Mul(rx, rx), hn::Mul(ry, ry));
-        const M lanes = hn::FirstN(d, static_cast<std::size_t>(end[row] - j0));
-        const M self = hn::RebindMask(d, hn::Eq(block.index(), hn::Set(di, i)));
-        const M in_support = hn::AndNot(self, hn::And(lanes, hn::Lt(r2_raw, support2)));
-        if (hn::AllFalse(d, in_support)) continue;
+    for_each_candidate_block(*in.grid, in.position[2 * ui], in.position[2 * ui + 1], in.count,
+                             [&](const CandidateBlock& block, M lanes) HWY_ATTR __attribute__((always_inline)) {
+        const auto [rx, ry, r2_raw, in_support] = pairs_in_support(block, lanes, in.position, xi, yi, i, support2);
+        if (hn::AllFalse(d, in_support)) return;
         V vjx, vjy, pvx, pvy, wvx, wvy, l00, l10, l01, l11, volj, rho_hydro_j, nu_j;
         block.load2(in.velocity, vjx, vjy);
         block.load2(in.prescribed_velocity, pvx, pvy);
@@ -131,7 +120,7 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
           ax = hn::Add(ax, hn::Mul(s, ux));
           ay = hn::Add(ay, hn::Mul(s, uy));
         }
-      }
+      });
     in.acceleration[2 * ui] = in.gravity_x + hn::GetLane(hn::SumOfLanes(d, ax));
     in.acceleration[2 * ui + 1] = in.gravity_y + hn::GetLane(hn::SumOfLanes(d, ay));
     in.density_rate[ui] = hn::GetLane(hn::SumOfLanes(d, drho));

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "solver/neighbor_grid.h"
 #include "solver/particles.h"
 #include "solver/types.h"
 
@@ -93,6 +94,39 @@ class CandidateBlock {
   hn::Vec<SimdDI> index_, clamped_;
   Index count_;
 };
+
+// Calls f(block, lanes) for each block of the candidates of the particle at (x, y), cell rows in
+// order, `lanes` true for those in the row's range. Give f `__attribute__((always_inline))`: as a
+// call per block the wave step took 13 % longer.
+template <class F>
+HWY_INLINE void for_each_candidate_block(const NeighborGrid& grid, double x, double y, Index count, F&& f) {
+  const SimdD d;
+  const auto n = static_cast<Index>(hn::Lanes(d));
+  Index begin[NeighborGrid::kRanges], end[NeighborGrid::kRanges];
+  grid.candidate_ranges({x, y}, begin, end);
+  for (int row = 0; row < NeighborGrid::kRanges; ++row)
+    for (Index j0 = begin[row]; j0 < end[row]; j0 += n)
+      f(CandidateBlock(j0, count), hn::FirstN(d, static_cast<std::size_t>(end[row] - j0)));
+}
+
+// r_ij = r_i − r_j of a block's candidates, |r_ij|², and the lanes inside the support other than i.
+struct BlockPairs {
+  hn::Vec<SimdD> rx, ry, r2;
+  hn::Mask<SimdD> in_support;
+};
+HWY_INLINE BlockPairs pairs_in_support(const CandidateBlock& block, hn::Mask<SimdD> lanes, const double* position,
+                                       hn::Vec<SimdD> xi, hn::Vec<SimdD> yi, Index i, hn::Vec<SimdD> support2) {
+  const SimdD d;
+  hn::Vec<SimdD> xj, yj;
+  block.load2(position, xj, yj);
+  BlockPairs b;
+  b.rx = hn::Sub(xi, xj);
+  b.ry = hn::Sub(yi, yj);
+  b.r2 = hn::Add(hn::Mul(b.rx, b.rx), hn::Mul(b.ry, b.ry));
+  const auto self = hn::RebindMask(d, hn::Eq(block.index(), hn::Set(SimdDI(), i)));
+  b.in_support = hn::AndNot(self, hn::And(lanes, hn::Lt(b.r2, support2)));
+  return b;
+}
 
 // Kernel::gradient_factor in lanes, the same operations in the same order (kernels.h).
 template <bool kWendland>

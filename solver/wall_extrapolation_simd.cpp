@@ -19,7 +19,6 @@ template <bool kWendland>
 void wall_sums_contiguous(const WallSumsInput& in, Index first, Index last, WallSums* out) {
   using V = hn::Vec<SimdD>;
   const SimdD d;
-  const auto n = static_cast<Index>(hn::Lanes(d));
   const V support2 = hn::Set(d, in.support2), inv_h = hn::Set(d, in.inv_h), norm = hn::Set(d, in.norm);
   const V zero = hn::Zero(d);
   for (Index i = first; i < last; ++i) {
@@ -27,19 +26,16 @@ void wall_sums_contiguous(const WallSumsInput& in, Index first, Index last, Wall
     if (is_fluid(in.kind[ui])) continue;
     const V xi = hn::Set(d, in.position[2 * ui]), yi = hn::Set(d, in.position[2 * ui + 1]);
     V w_sum = zero, p_sum = zero, ux_sum = zero, uy_sum = zero, rx_sum = zero, ry_sum = zero;
-    Index begin[NeighborGrid::kRanges], end[NeighborGrid::kRanges];
-    in.grid->candidate_ranges({in.position[2 * ui], in.position[2 * ui + 1]}, begin, end);
-    for (int row = 0; row < NeighborGrid::kRanges; ++row)
-      for (Index j0 = begin[row]; j0 < end[row]; j0 += n) {
-        const CandidateBlock block(j0, in.count);
-        const auto fluid = hn::And(block.fluid(in.kind), hn::FirstN(d, static_cast<std::size_t>(end[row] - j0)));
-        if (hn::AllFalse(d, fluid)) continue;  // the wall's own layers: most blocks
+    for_each_candidate_block(*in.grid, in.position[2 * ui], in.position[2 * ui + 1], in.count,
+                             [&](const CandidateBlock& block, hn::Mask<SimdD> lanes) HWY_ATTR __attribute__((always_inline)) {
+        const auto fluid = hn::And(block.fluid(in.kind), lanes);
+        if (hn::AllFalse(d, fluid)) return;  // the wall's own layers: most blocks
         V xj, yj;
         block.load2(in.position, xj, yj);
         const V rx = hn::Sub(xi, xj), ry = hn::Sub(yi, yj);
         const V r2 = hn::Add(hn::Mul(rx, rx), hn::Mul(ry, ry));
         const auto pairs = hn::And(fluid, hn::Lt(r2, support2));  // i is a wall: never its own pair
-        if (hn::AllFalse(d, pairs)) continue;
+        if (hn::AllFalse(d, pairs)) return;
         const V w = hn::IfThenElseZero(pairs, kernel_value<kWendland>(hn::Mul(hn::Sqrt(r2), inv_h), norm));
         V ux, uy;
         block.load2(in.velocity, ux, uy);
@@ -51,7 +47,7 @@ void wall_sums_contiguous(const WallSumsInput& in, Index first, Index last, Wall
         uy_sum = hn::Add(uy_sum, hn::Mul(uy, w));
         rx_sum = hn::Add(rx_sum, hn::Mul(hn::Mul(rho, rx), w));
         ry_sum = hn::Add(ry_sum, hn::Mul(hn::Mul(rho, ry), w));
-      }
+      });
     WallSums& s = out[i - first];
     s.w = hn::GetLane(hn::SumOfLanes(d, w_sum));
     s.p = hn::GetLane(hn::SumOfLanes(d, p_sum));
