@@ -122,6 +122,27 @@ TEST(NeighborGrid, CellWalkMatchesListsAfterSmallMoves) {
   EXPECT_GT(pairs, 20 * p.size());  // the test sees real neighbourhoods
 }
 
+namespace {
+
+// Every particle moved by `distance` in a random direction.
+void move_each_randomly(Particles& p, Real distance, std::mt19937& rng) {
+  std::uniform_real_distribution<Real> angle(0.0, 2.0 * 3.141592653589793);
+  for (auto& x : p.position) {
+    const Real a = angle(rng);
+    x += distance * Vec2(std::cos(a), std::sin(a));
+  }
+}
+
+// The particles within `support` of particle i, by trying every one.
+std::set<Index> brute_force_neighbours(const Particles& p, std::size_t i, Real support) {
+  std::set<Index> near;
+  for (std::size_t j = 0; j < p.size(); ++j)
+    if (j != i && (p.position[j] - p.position[i]).norm() < support) near.insert(static_cast<Index>(j));
+  return near;
+}
+
+}  // namespace
+
 // WCSPH keeps its lists over several steps while covers holds: until then every pair
 // closer than the support must be in them, and a move of half the skin must end it.
 TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
@@ -137,18 +158,13 @@ TEST(NeighborGrid, ListsCoverEveryPairUntilAParticleMovesHalfTheSkin) {
   // Every particle moves 0.99 of half the skin, in a random direction: pairs moving head-on
   // close by almost the whole skin, the worst case the lists must still hold.
   const std::vector<Vec2> built = p.position;
-  std::uniform_real_distribution<Real> angle(0.0, 2.0 * 3.141592653589793);
-  for (auto& x : p.position) {
-    const Real a = angle(rng);
-    x += 0.99 * half_skin * Vec2(std::cos(a), std::sin(a));
-  }
+  move_each_randomly(p, 0.99 * half_skin, rng);
   ASSERT_TRUE(grid.covers(p.position, support));
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     std::set<Index> listed, brute;
     grid.for_each_listed(static_cast<Index>(i), [&](Index j) { listed.insert(j); });
-    for (std::size_t j = 0; j < p.size(); ++j)
-      if (j != i && (p.position[j] - p.position[i]).norm() < support) brute.insert(static_cast<Index>(j));
+    brute = brute_force_neighbours(p, i, support);
     ASSERT_TRUE(std::includes(listed.begin(), listed.end(), brute.begin(), brute.end())) << "particle " << i;
     pairs += brute.size();
   }
@@ -178,18 +194,13 @@ TEST(NeighborGrid, CandidatesCoverEveryPairUntilAParticleMovesHalfTheSkin) {
   sort_particles(p, grid, bounds, NeighbourLists::None);
   ASSERT_FALSE(grid.has_lists());
   ASSERT_TRUE(grid.covers(p.position, support));
-  std::uniform_real_distribution<Real> angle(0.0, 2.0 * 3.141592653589793);
-  for (auto& x : p.position) {
-    const Real a = angle(rng);
-    x += 0.99 * half_skin * Vec2(std::cos(a), std::sin(a));
-  }
+  move_each_randomly(p, 0.99 * half_skin, rng);
   ASSERT_TRUE(grid.covers(p.position, support));
   std::size_t pairs = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     std::set<Index> candidates, brute;
     grid.for_each_candidate(p.position[i], [&](Index j) { candidates.insert(j); });
-    for (std::size_t j = 0; j < p.size(); ++j)
-      if (j != i && (p.position[j] - p.position[i]).norm() < support) brute.insert(static_cast<Index>(j));
+    brute = brute_force_neighbours(p, i, support);
     ASSERT_TRUE(std::includes(candidates.begin(), candidates.end(), brute.begin(), brute.end())) << "particle " << i;
     pairs += brute.size();
   }
