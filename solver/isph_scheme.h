@@ -22,6 +22,8 @@ class IsphScheme final : public Scheme {
   // correction, move, shifting.
   StepReport step(State& state, StepProfile& profile) override;
   void update_output_fields(State& state) override;
+  // The projection step moves from the start-of-step position; density is not integrated.
+  StartOfStepArrays start_of_step_arrays() const override { return {true, false}; }
   void set_cancel(const std::atomic<bool>* cancel) override { poisson_solver_.set_cancel(cancel); }
   void save_state(StateWriter& w) const override;
   void restore_state(StateReader& r) override;

@@ -20,12 +20,29 @@ void for_each_field(P& p, F&& f) {
 
 }  // namespace
 
+// Every array but the start-of-step ones the integrator does not keep.
+template <class F>
+void for_each_kept_field(Particles& p, F&& f) {
+  for_each_field(p, [&](auto& v) {
+    const void* field = &v;
+    if (field == &p.position0 && !p.start_of_step_kept.position) return;
+    if (field == &p.density0 && !p.start_of_step_kept.density) return;
+    f(v);
+  });
+}
+
 void Particles::resize(std::size_t n) {
-  for_each_field(*this, [n](auto& v) { v.resize(n); });
+  for_each_kept_field(*this, [n](auto& v) { v.resize(n); });
 }
 
 void Particles::reserve(std::size_t n) {
-  for_each_field(*this, [n](auto& v) { v.reserve(n); });
+  for_each_kept_field(*this, [n](auto& v) { v.reserve(n); });
+}
+
+void Particles::keep_start_of_step(StartOfStepArrays kept) {
+  start_of_step_kept = kept;
+  if (!kept.position) std::vector<Vec2>().swap(position0);
+  if (!kept.density) std::vector<Real>().swap(density0);
 }
 
 void Particles::add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind k) {
@@ -41,16 +58,16 @@ void Particles::add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind
   prescribed_velocity[i] = Vec2::Zero();
   prescribed_acceleration[i] = Vec2::Zero();
   acceleration[i] = Vec2::Zero();
-  position0[i] = x;
+  if (start_of_step_kept.position) position0[i] = x;
   velocity0[i] = v;
-  density0[i] = rho;
+  if (start_of_step_kept.density) density0[i] = rho;
 }
 
 void Particles::permute(const std::vector<Index>& order) {
   // In place, cycle by cycle: a gathered copy held the widest field's 16 B per particle for good
   // (peak RSS per particle is a target of the speed issue); the marks cost one bit.
   std::vector<bool> placed(order.size());
-  for_each_field(*this, [&](auto& v) {
+  for_each_kept_field(*this, [&](auto& v) {
     std::fill(placed.begin(), placed.end(), false);
     for (std::size_t start = 0; start < order.size(); ++start) {
       if (placed[start]) continue;
@@ -68,7 +85,7 @@ void Particles::permute(const std::vector<Index>& order) {
 }
 
 void Particles::remove_if(const std::vector<char>& flag) {
-  for_each_field(*this, [&flag](auto& v) {
+  for_each_kept_field(*this, [&flag](auto& v) {
     std::size_t w = 0;
     for (std::size_t i = 0; i < v.size(); ++i)
       if (!flag[i]) v[w++] = v[i];
@@ -83,9 +100,11 @@ void Particles::save_state(StateWriter& w) const {
 
 void Particles::restore_state(StateReader& r) {
   r.expect_tag("PRTC", "particles");
+  // The file holds every array (a freed one as empty), so that it does not depend on the scheme.
   for_each_field(*this, [&r](auto& v) { r.get_vector(v); });
+  keep_start_of_step(start_of_step_kept);
   bool same = true;
-  for_each_field(*this, [&](const auto& v) { same = same && v.size() == position.size(); });
+  for_each_kept_field(*this, [&](const auto& v) { same = same && v.size() == position.size(); });
   if (!same) r.fail("particle arrays of different lengths");
 }
 

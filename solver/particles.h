@@ -9,6 +9,12 @@
 
 namespace overtop::solver {
 
+// Which start-of-step arrays an integrator reads (velocity0 is read by every one).
+struct StartOfStepArrays {
+  bool position = true;
+  bool density = true;
+};
+
 struct Particles {
   // State integrated in time.
   std::vector<Vec2> position;
@@ -35,10 +41,12 @@ struct Particles {
   std::vector<Vec2> acceleration;
   std::vector<Real> density_rate;
 
-  // Integrator storage (start-of-step values).
+  // Integrator storage (start-of-step values). An array the scheme's integrator never reads is
+  // freed and stays empty (keep_start_of_step): Verlet's position0, ISPH's density0.
   std::vector<Vec2> position0;
   std::vector<Vec2> velocity0;
   std::vector<Real> density0;
+  StartOfStepArrays start_of_step_kept;
 
   std::size_t size() const { return position.size(); }
   void add(const Vec2& x, const Vec2& v, Real rho, Real m, ParticleKind k);
@@ -46,12 +54,15 @@ struct Particles {
   void reserve(std::size_t n);
   // Reorder every field: new[i] = old[order[i]].
   void permute(const std::vector<Index>& order);
+  // Frees the start-of-step arrays not in `kept`; resize and add leave them empty from then on.
+  void keep_start_of_step(StartOfStepArrays kept);
   // Drop particles whose flag is set; keeps relative order.
   void remove_if(const std::vector<char>& flag);
   /// Every array, derived ones too: a step may read what the last one left (warm starts, the
   /// Verlet integrator's previous values), so a restart restores them all.
   void save_state(StateWriter& w) const;
-  /// Throws RestartError when the arrays read back differ in length.
+  /// Throws RestartError when the arrays read back differ in length. A start-of-step array that
+  /// is not kept is freed whatever the file holds.
   void restore_state(StateReader& r);
 };
 

@@ -18,6 +18,7 @@ Simulation::Simulation(const CaseSpec& spec)
       ctx_(make_context(spec)),
       nu_s_(resolved_surface_viscosity(spec)),
       scheme_(make_scheme(spec, state_)) {
+  state_.particles.keep_start_of_step(scheme_->start_of_step_arrays());
   for (const ProbeSpec& ps : spec.probes)
     if (auto probe = make_probe(ps, spec)) probes_.push_back(std::move(probe));
   for (auto& probe : probes_) probe->observe(state_);

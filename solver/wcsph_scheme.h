@@ -18,6 +18,10 @@ class WcsphScheme final : public Scheme {
   // the mid-point, corrector; Verlet: one update).
   StepReport step(State& state, StepProfile& profile) override;
   void update_output_fields(State& state) override;
+  // Verlet leapfrogs over the previous velocity and density; the symplectic scheme restarts from all three.
+  StartOfStepArrays start_of_step_arrays() const override {
+    return {solver_.integrator != IntegratorKind::Verlet, true};
+  }
   void save_state(StateWriter& w) const override;
   void restore_state(StateReader& r) override;
 
