@@ -3,8 +3,9 @@
 // measured q of tests/data/clash_smooth_1to3_103-015_103-016.csv. Tolerance, from the issue and
 // fixed before any run: q within a factor 1.5 of the measurement, with at least 100 waves in the
 // report's window. The incident Hm0, Tp and T_m-1,0 at the gauges are printed beside the table's
-// (not asserted: the run reports what the paddle made). Each run is 140–180 s of simulated time
-// with about 14 000 particles: hours on a shared 2-core machine.
+// (not asserted: the run reports what the paddle made). Each run is 155–200 s of simulated time
+// with about 14 000 particles: 3–4 hours of both cores of this 2-core machine. The durations hold
+// 105 waves at the incident T_m02 the 2 cm runs make (1.36 s for 103-015), not the target's.
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
