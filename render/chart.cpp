@@ -196,7 +196,17 @@ void draw_chart(ImguiLayer& imgui, ImDrawList* list, const ChartSpec& spec, floa
           flush();
           continue;
         }
-        run.emplace_back(x_axis.map(s.xs[i]), y_axis.map(s.ys[i]));
+        const ImVec2 q(x_axis.map(s.xs[i]), y_axis.map(s.ys[i]));
+        // ImGui's thick anti-aliased polyline thins to nothing at an acute turn (a spectrum's
+        // spikes; ocornut/imgui#2183): such a turn ends one polyline and starts the next.
+        if (run.size() >= 2) {
+          const ImVec2 a = run[run.size() - 2], b = run.back();
+          if ((b.x - a.x) * (q.x - b.x) + (b.y - a.y) * (q.y - b.y) < 0.0f) {
+            flush();
+            run.push_back(b);
+          }
+        }
+        run.push_back(q);
       }
       flush();
     }
