@@ -30,11 +30,7 @@ void wall_sums_contiguous(const WallSumsInput& in, Index first, Index last, Wall
                              [&](const CandidateBlock& block, hn::Mask<SimdD> lanes) HWY_ATTR __attribute__((always_inline)) {
         const auto fluid = hn::And(block.fluid(in.kind), lanes);
         if (hn::AllFalse(d, fluid)) return;  // the wall's own layers: most blocks
-        V xj, yj;
-        block.load2(in.position, xj, yj);
-        const V rx = hn::Sub(xi, xj), ry = hn::Sub(yi, yj);
-        const V r2 = hn::Add(hn::Mul(rx, rx), hn::Mul(ry, ry));
-        const auto pairs = hn::And(fluid, hn::Lt(r2, support2));  // i is a wall: never its own pair
+        const auto [rx, ry, r2, pairs] = pairs_in_support(block, fluid, in.position, xi, yi, i, support2);
         if (hn::AllFalse(d, pairs)) return;
         const V w = hn::IfThenElseZero(pairs, kernel_value<kWendland>(hn::Mul(hn::Sqrt(r2), inv_h), norm));
         V ux, uy;

@@ -2,6 +2,8 @@
 // everything that resizes, reorders or removes particles, and through a restart.
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "solver/particles.h"
 
 namespace overtop::solver {
@@ -12,6 +14,20 @@ Particles three_particles(StartOfStepArrays kept) {
   p.keep_start_of_step(kept);
   for (int i = 0; i < 3; ++i)
     p.add(Vec2(0.1 * i, 0.0), Vec2(i, 0.0), 1000.0 + i, 0.1, ParticleKind::Fluid);
+  return p;
+}
+
+std::string saved(const Particles& p) {
+  StateWriter w;
+  p.save_state(w);
+  return w.bytes();
+}
+
+Particles restored(const std::string& bytes, StartOfStepArrays kept) {
+  Particles p;
+  p.keep_start_of_step(kept);
+  StateReader r(bytes);
+  p.restore_state(r);
   return p;
 }
 
@@ -35,30 +51,18 @@ TEST(Particles, AStartOfStepArrayNotKeptStaysEmpty) {
 TEST(Particles, ARestartFreesWhatTheSchemeDoesNotKeepWhateverTheFileHolds) {
   // Written by a run that kept every array, read by one that keeps no start-of-step density.
   const Particles full = three_particles({});
-  StateWriter w;
-  full.save_state(w);
-  Particles p;
-  p.keep_start_of_step({.position = true, .density = false});
-  StateReader r(w.bytes());
-  p.restore_state(r);
+  const Particles p = restored(saved(full), {.position = true, .density = false});
   EXPECT_EQ(p.size(), 3u);
   EXPECT_EQ(p.position0, full.position0);
   EXPECT_TRUE(p.density0.empty());
 
   // And back: a file with the array freed restores into the same kind of run.
-  StateWriter w2;
-  p.save_state(w2);
-  Particles q;
-  q.keep_start_of_step({.position = true, .density = false});
-  StateReader r2(w2.bytes());
-  q.restore_state(r2);
+  const Particles q = restored(saved(p), {.position = true, .density = false});
   EXPECT_EQ(q.density, p.density);
   EXPECT_TRUE(q.density0.empty());
 
   // A kept array missing from the file is refused.
-  Particles keeps_all;
-  StateReader r3(w2.bytes());
-  EXPECT_THROW(keeps_all.restore_state(r3), RestartError);
+  EXPECT_THROW(restored(saved(p), {}), RestartError);
 }
 
 }  // namespace
