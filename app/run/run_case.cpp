@@ -273,6 +273,63 @@ std::string read_whole_file(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+// The restart file --resume goes on from, decoded and checked against the preset: restart.bin,
+// made by this very preset, or — with a longer `duration` than the folder's own resolved.json
+// (the only key that may differ) — restart.bin or a completed run's last_checkpoint.bin.
+// Duration moves no step and no output instant before the old end, so the longer run is the one
+// the longer preset would have made from t = 0.
+struct ResumePoint {
+  fs::path file;
+  solver::RestartContents contents;
+  bool longer = false;
+};
+
+ResumePoint locate_restart(const fs::path& folder, const Preset& preset) {
+  const double duration = preset.spec.duration;
+  std::optional<double> old_duration;
+  nlohmann::json old_resolved;
+  try {
+    old_resolved = nlohmann::json::parse(read_whole_file(folder / "resolved.json"));
+    if (old_resolved.contains("duration") && old_resolved["duration"].is_number())
+      old_duration = old_resolved["duration"].get<double>();
+  } catch (const nlohmann::json::exception&) {
+  }
+  const bool longer = old_duration && duration > *old_duration;
+  const bool completed = read_whole_file(folder / "summary.json").find("\"completed\"") != std::string::npos;
+  std::error_code ec;
+  ResumePoint point{folder / kRestartFileName, {}, longer};
+  if (!fs::is_regular_file(point.file, ec)) {
+    const fs::path last = folder / kLastCheckpointFileName;
+    const bool kept = fs::is_regular_file(last, ec);
+    if (completed && kept && longer) {
+      point.file = last;
+    } else if (completed && kept) {
+      throw RunFolderError(point.file.string() +
+                           fmt::format(": no restart file (the run there completed its {} s; to run it longer from its "
+                                       "last checkpoint, give a longer one: --set duration=T)",
+                                       old_duration.value_or(0.0)));
+    } else {
+      throw RunFolderError(point.file.string() + ": no restart file" +
+                           (completed ? " (the run there completed; nothing to resume)"
+                                      : " (written by output.checkpoint_every, or when a run is stopped with Ctrl-C or SIGTERM)"));
+    }
+  }
+  const std::string bytes = read_whole_file(point.file);
+  std::uint64_t accepted = preset_hash(preset);
+  if (longer) {  // the restart file's preset is this one with the folder's duration
+    nlohmann::json as_before = preset.resolved;
+    as_before["duration"] = old_resolved["duration"];
+    accepted = solver::fnv1a_64(as_before.dump());
+  }
+  try {
+    point.contents = solver::decode_restart(bytes, accepted);
+  } catch (const solver::RestartError& e) {
+    throw RunFolderError(point.file.string() + ": " + e.what() +
+                         (longer ? " (or with a longer --set duration and nothing else)" : ""));
+  }
+  return point;
+}
+
 }  // namespace
 
 RunOutcome run_case(const Preset& preset, const RunOptions& options) {
@@ -285,29 +342,29 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
   std::unique_ptr<CaseRun> run_owner;
   const auto wall_start = Clock::now();
   if (options.resume) {
-    // Resuming: the folder and its restart file must be usable, and made by this very preset.
     outcome.folder = *options.resume;
-    const fs::path file = outcome.folder / kRestartFileName;
-    std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) {
-      const bool completed = read_whole_file(outcome.folder / "summary.json").find("\"completed\"") != std::string::npos;
-      throw RunFolderError(file.string() + ": no restart file" +
-                           (completed ? " (the run there completed; nothing to resume)"
-                                      : " (written by output.checkpoint_every, or when a run is stopped with Ctrl-C or SIGTERM)"));
-    }
-    const std::string bytes = read_whole_file(file);
+    const ResumePoint from = locate_restart(outcome.folder, preset);
     try {
-      const solver::RestartContents contents = solver::decode_restart(bytes, preset_hash(preset));
-      solver::StateReader app(contents.app_state);
+      solver::StateReader app(from.contents.app_state);
       schedule = restore_schedule(app, out.charts.size());
       ++schedule.video_part;
-      run_owner = std::make_unique<CaseRun>(preset, outcome.folder, contents.solver_state, app);
+      run_owner = std::make_unique<CaseRun>(preset, outcome.folder, from.contents.solver_state, app);
       app.expect_tag("END.", "end of run state");
       if (!app.at_end()) app.fail("bytes after the end of the run state");
     } catch (const solver::RestartError& e) {
-      throw RunFolderError(file.string() + ": " + e.what());
+      throw RunFolderError(from.file.string() + ": " + e.what());
     } catch (const std::exception& e) {  // a CSV that cannot be continued
-      throw RunFolderError(file.string() + ": cannot resume: " + e.what());
+      throw RunFolderError(from.file.string() + ": cannot resume: " + e.what());
+    }
+    // Run longer: the folder now belongs to the longer preset, and so does its restart file
+    // (the same state under this preset's hash, as restart.bin: a run in progress), so that a
+    // later --resume needs no --set.
+    if (from.longer) {
+      write_file_atomically(outcome.folder / kRestartFileName,
+                            solver::encode_restart(preset_hash(preset), from.contents.solver_state, from.contents.app_state));
+      write_json(outcome.folder / "resolved.json", preset.resolved);
+      std::error_code ec;
+      if (from.file != outcome.folder / kRestartFileName) fs::remove(from.file, ec);
     }
   } else {
     outcome.folder = prepare_run_folder(options.base, spec.name, options.out, options.overwrite);
@@ -394,10 +451,12 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
     outcome.message += "; continue with overtop run --resume " + outcome.folder.string();
   outcome.profile = sim.profile();
   run.write_summary(outcome.frames, schedule.wall_seconds + seconds_since(wall_start));
-  // A completed run needs no restart file (and a resume of it would repeat its end).
+  // A completed run needs no restart file (a resume of it would repeat its end); its last periodic
+  // one stays as last_checkpoint.bin, from which a longer duration can go on.
   if (outcome.status == RunStatus::Completed) {
     std::error_code ec;
-    fs::remove(outcome.folder / kRestartFileName, ec);
+    if (fs::is_regular_file(outcome.folder / kRestartFileName, ec))
+      fs::rename(outcome.folder / kRestartFileName, outcome.folder / kLastCheckpointFileName, ec);
   }
   return outcome;
 }

@@ -29,6 +29,9 @@ struct RunOptions {
 
 /// The restart file in a run folder (output.checkpoint_every, and at Ctrl-C or SIGTERM).
 inline constexpr const char* kRestartFileName = "restart.bin";
+/// A completed run's last periodic restart file, kept so that `run --resume DIR --set
+/// duration=T` can run it longer.
+inline constexpr const char* kLastCheckpointFileName = "last_checkpoint.bin";
 
 enum class RunStatus { Completed, Interrupted, Failed };
 

@@ -48,7 +48,7 @@ bool is_run_output(const fs::path& relative) {
   if (depth == 1)
     for (const char* name : {"resolved.json", "summary.json", "diagnostics.csv", "overtopping.md", "video.mp4",
                              "particles.pvd", "compare.mp4", "report.md", "report.json", "restart.bin",
-                             "paddle.csv"})
+                             "last_checkpoint.bin", "paddle.csv"})
       if (first == name) return true;
   // A resumed run's later videos: video_2.mp4, video_3.mp4, ...
   if (depth == 1 && first.rfind("video_", 0) == 0 && ext == ".mp4") return true;

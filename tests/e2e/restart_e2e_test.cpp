@@ -178,6 +178,41 @@ TEST(RestartE2E, IsphKilledAfterACheckpointResumesByteIdentical) {
   expect_same_run(dir / "alone", dir / "split", 2, false, false);
 }
 
+// A completed run keeps its last periodic restart file as last_checkpoint.bin; `--resume` with a
+// longer duration goes on from there and ends as the longer run left alone, byte for byte, even
+// when killed on the way; the folder's resolved.json is then the longer preset's. Without a
+// longer duration, or with another change, it is refused.
+TEST(RestartE2E, CompletedRunRunsLongerFromItsLastCheckpoint) {
+  const fs::path dir = fresh_dir("e2e_restart_longer");
+  std::string out;
+  ASSERT_EQ(run_overtop(dam_break({"--out", "alone", "--set", "duration=1"}), dir, &out), 0) << out;
+  ASSERT_EQ(run_overtop(dam_break({"--out", "split"}), dir, &out), 0) << out;
+  EXPECT_FALSE(fs::exists(dir / "split" / "restart.bin"));
+  ASSERT_TRUE(fs::exists(dir / "split" / "last_checkpoint.bin"));
+  const std::string csv = read_text(dir / "split" / "diagnostics.csv");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"run", "--resume", "split"},
+        std::vector<std::string>{"run", "--resume", "split", "--set", "duration=0.3"}}) {
+    EXPECT_EQ(run_overtop(args, dir, &out), 2) << out;
+    EXPECT_NE(out.find("--set duration=T"), std::string::npos) << out;
+    EXPECT_EQ(read_text(dir / "split" / "diagnostics.csv"), csv);
+  }
+  EXPECT_EQ(run_overtop({"run", "--resume", "split", "--set", "duration=1", "--set", "solver.cfl=0.1"}, dir, &out), 2)
+      << out;
+  EXPECT_NE(out.find("another preset"), std::string::npos) << out;
+  // Killed part-way to 1 s (past the old end: the folder is the longer run's by then), then
+  // resumed with no --set.
+  const std::size_t rows = count_lines(dir / "split" / "diagnostics.csv");
+  const Child child = start_overtop({"run", "--resume", "split", "--quiet", "--set", "duration=1"}, dir, dir / "longer.log");
+  wait_for([&] { return count_lines(dir / "split" / "diagnostics.csv") > rows + 5; }, dir / "longer.log");
+  kill(child.pid, SIGKILL);
+  wait_exit(child);
+  ASSERT_EQ(run_overtop({"run", "--resume", "split", "--quiet"}, dir, &out), 0) << out;
+  expect_same_run(dir / "alone", dir / "split", 3, false, false);
+  EXPECT_EQ(read_json(dir / "split" / "resolved.json")["duration"], 1.0);
+  ASSERT_TRUE(fs::exists(dir / "split" / "last_checkpoint.bin"));
+}
+
 // What cannot be resumed is refused as bad input, naming the restart file and the reason, and
 // the folder keeps every file as it was.
 TEST(RestartE2E, RefusesAnotherPresetADamagedFileOrNone) {
