@@ -201,7 +201,8 @@ int main(int argc, char** argv) {
       run->add_flag("--overwrite", options.overwrite, "Allow --out to name a folder that is not empty");
   CLI::Option* resume_option = run->add_option(
       "--resume", resume_dir,
-      "Continue the stopped run in this run folder from its restart.bin (preset: the folder's resolved.json)");
+      "Continue the stopped run in this run folder from its restart.bin (preset: the folder's resolved.json); "
+      "with --set duration=T, longer than the run's, a stopped or completed run goes on to T");
   resume_option->excludes(out_option)->excludes(overwrite_option);
   run->add_option("--set", sets, "Override a preset value: key.path=value (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 256));
