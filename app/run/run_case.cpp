@@ -451,8 +451,9 @@ RunOutcome run_case(const Preset& preset, const RunOptions& options) {
     outcome.message += "; continue with overtop run --resume " + outcome.folder.string();
   outcome.profile = sim.profile();
   run.write_summary(outcome.frames, schedule.wall_seconds + seconds_since(wall_start));
-  // A completed run needs no restart file (a resume of it would repeat its end); its last periodic
-  // one stays as last_checkpoint.bin, from which a longer duration can go on.
+  // A completed run needs no restart file (a resume of it would repeat its end); its last one
+  // (periodic, or the Ctrl-C one it went on from) stays as last_checkpoint.bin, from which a
+  // longer duration can go on.
   if (outcome.status == RunStatus::Completed) {
     std::error_code ec;
     if (fs::is_regular_file(outcome.folder / kRestartFileName, ec))
