@@ -31,7 +31,8 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
   const D d;
   const V support2 = hn::Set(d, in.support2), eta2 = hn::Set(d, in.eta2), inv_h = hn::Set(d, in.inv_h);
   const V norm = hn::Set(d, in.norm_over_h2), zero = hn::Zero(d);
-  const V two = hn::Set(d, 2.0), half = hn::Set(d, 0.5), four = hn::Set(d, 4.0);
+  const V one = hn::Set(d, 1.0), half = hn::Set(d, 0.5), four = hn::Set(d, 4.0);
+  const V minus_two_delta_h_c0 = hn::Set(d, -2.0 * in.delta_h_c0), minus_alpha_c0_h = hn::Set(d, -in.alpha * in.c0 * in.h);
   for (Index i = first; i < last; ++i) {
     const auto ui = static_cast<std::size_t>(i);
     if (!is_fluid(in.kind[ui])) {
@@ -46,14 +47,16 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
     const V rhoi = hn::Set(d, rho_i);
     const V pi_rho2 = hn::Set(d, in.p_over_rho2[ui]);
     const V mui = hn::Set(d, rho_i * in.nu_effective[ui]);
-    const V mui_wall = hn::Set(d, rho_i * (in.nu_water + in.nu_turbulent[ui]));
-    const V rho_hydro_i = hn::Set(d, kDiffusion ? in.rho_hydro[ui] : 0.0);
-    V li00 = zero, li10 = zero, li01 = zero, li11 = zero;
+    const double nu_wall = in.nu_water + in.nu_turbulent[ui];
+    const V mui_wall = hn::Set(d, rho_i * nu_wall), nui_wall = hn::Set(d, nu_wall);
+    const V rho_dynamic_i = hn::Set(d, kDiffusion ? rho_i - in.rho_hydro[ui] : 0.0);
+    V pl00 = zero, pl10 = zero, pl01 = zero, pl11 = zero;  // p_i/ρ_i² L_i
     if constexpr (kCorrected) {
-      li00 = hn::Set(d, in.correction[4 * ui]);
-      li10 = hn::Set(d, in.correction[4 * ui + 1]);
-      li01 = hn::Set(d, in.correction[4 * ui + 2]);
-      li11 = hn::Set(d, in.correction[4 * ui + 3]);
+      const double p = in.p_over_rho2[ui];
+      pl00 = hn::Set(d, p * in.correction[4 * ui]);
+      pl10 = hn::Set(d, p * in.correction[4 * ui + 1]);
+      pl01 = hn::Set(d, p * in.correction[4 * ui + 2]);
+      pl11 = hn::Set(d, p * in.correction[4 * ui + 3]);
     }
     V ax = zero, ay = zero, drho = zero;
     for_each_candidate_block(*in.grid, in.position[2 * ui], in.position[2 * ui + 1], in.count,
@@ -77,48 +80,51 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
         // Zero outside the support: every term below vanishes there.
         const V f = hn::IfThenElseZero(in_support, gradient_factor<kWendland>(r, q, norm));
         const V gwx = hn::Mul(rx, f), gwy = hn::Mul(ry, f);
-        const V r2 = hn::Mul(r, r);
+        const V r2f = hn::Mul(r2_raw, f);
+        // One division a pair (a division costs what ten multiplications do): 1 / (D (r² + η²)),
+        // D the viscous term's denominator, (ρ_i + ρ_j)² or the artificial term's ρ̄_ij; e, the
+        // viscous term's r² F / (D (r² + η²)), is with D the δ-SPH term's.
+        const V rho_sum = hn::Add(rhoi, rhoj);
+        const V denominator = kArtificial ? hn::Mul(half, rho_sum) : hn::Mul(rho_sum, rho_sum);
+        const V inv = hn::Div(one, hn::Mul(denominator, hn::Add(r2_raw, eta2)));
+        const V e = hn::Mul(r2f, inv);
         const V wx = hn::IfThenElse(fluid_j, vjx, pvx), wy = hn::IfThenElse(fluid_j, vjy, pvy);
         const V uwx = hn::Sub(vix, wx), uwy = hn::Sub(viy, wy);
-        drho = hn::Add(drho, hn::Mul(mj, hn::Add(hn::Mul(uwx, gwx), hn::Mul(uwy, gwy))));
+        drho = hn::MulAdd(mj, hn::MulAdd(uwx, gwx, hn::Mul(uwy, gwy)), drho);
         if constexpr (kDiffusion) {
-          const V dyn = hn::Sub(hn::Sub(rhoj, rhoi), hn::Sub(rho_hydro_j, rho_hydro_i));
-          const V rate = hn::Mul(
-              hn::Div(hn::Mul(hn::Mul(hn::Mul(hn::Set(d, in.delta_h_c0), two), dyn), hn::Mul(hn::Neg(r2), f)),
-                      hn::Add(r2, eta2)),
-              volj);
+          const V dyn = hn::Sub(hn::Sub(rhoj, rho_hydro_j), rho_dynamic_i);
+          const V rate = hn::Mul(hn::Mul(minus_two_delta_h_c0, dyn), hn::Mul(hn::Mul(e, denominator), volj));
           drho = hn::Add(drho, hn::IfThenElseZero(fluid_j, rate));
         }
         if constexpr (kCorrected) {
-          const V lix = hn::Add(hn::Mul(li00, gwx), hn::Mul(li01, gwy)), liy = hn::Add(hn::Mul(li10, gwx), hn::Mul(li11, gwy));
-          const V ljx = hn::Add(hn::Mul(l00, gwx), hn::Mul(l01, gwy)), ljy = hn::Add(hn::Mul(l10, gwx), hn::Mul(l11, gwy));
+          // −m_j (p_i/ρ_i² L_i + p_j/ρ_j² L_j) ∇W, the first matrix once a particle.
+          const V a00 = hn::MulAdd(pj_rho2, l00, pl00), a10 = hn::MulAdd(pj_rho2, l10, pl10);
+          const V a01 = hn::MulAdd(pj_rho2, l01, pl01), a11 = hn::MulAdd(pj_rho2, l11, pl11);
           const V neg_mj = hn::Neg(mj);
-          ax = hn::Add(ax, hn::Mul(neg_mj, hn::Add(hn::Mul(pi_rho2, lix), hn::Mul(pj_rho2, ljx))));
-          ay = hn::Add(ay, hn::Mul(neg_mj, hn::Add(hn::Mul(pi_rho2, liy), hn::Mul(pj_rho2, ljy))));
+          ax = hn::MulAdd(neg_mj, hn::MulAdd(a00, gwx, hn::Mul(a01, gwy)), ax);
+          ay = hn::MulAdd(neg_mj, hn::MulAdd(a10, gwx, hn::Mul(a11, gwy)), ay);
         } else {
           const V s = hn::Mul(hn::Neg(mj), hn::Add(pi_rho2, pj_rho2));
-          ax = hn::Add(ax, hn::Mul(s, gwx));
-          ay = hn::Add(ay, hn::Mul(s, gwy));
+          ax = hn::MulAdd(s, gwx, ax);
+          ay = hn::MulAdd(s, gwy, ay);
         }
         if constexpr (kArtificial) {
-          const V ur = hn::Add(hn::Mul(uwx, rx), hn::Mul(uwy, ry));
-          const V mu = hn::Div(hn::Mul(hn::Set(d, in.h), ur), hn::Add(r2, eta2));
-          const V rho_mean = hn::Mul(half, hn::Add(rhoi, rhoj));
-          const V pi_ij = hn::Div(hn::Mul(hn::Mul(hn::Set(d, -in.alpha), hn::Set(d, in.c0)), mu), rho_mean);
+          const V ur = hn::MulAdd(uwx, rx, hn::Mul(uwy, ry));
+          // −α c0 h u·r / ((r² + η²) ρ̄_ij)
+          const V pi_ij = hn::Mul(hn::Mul(minus_alpha_c0_h, ur), inv);
           const V s = hn::IfThenElseZero(hn::Lt(ur, zero), hn::Mul(hn::Neg(mj), pi_ij));
-          ax = hn::Add(ax, hn::Mul(s, gwx));
-          ay = hn::Add(ay, hn::Mul(s, gwy));
+          ax = hn::MulAdd(s, gwx, ax);
+          ay = hn::MulAdd(s, gwy, ay);
         } else {
           const V ux = hn::Sub(vix, hn::IfThenElse(fluid_j, vjx, wvx));
           const V uy = hn::Sub(viy, hn::IfThenElse(fluid_j, vjy, wvy));
           const V mu_i = hn::IfThenElse(fluid_j, mui, mui_wall);
-          const V mu_j = hn::IfThenElse(fluid_j, hn::Mul(rhoj, nu_j), hn::Mul(hn::Div(rhoj, rhoi), mui_wall));
-          const V rho_sum = hn::Add(rhoi, rhoj);
-          const V s = hn::Div(hn::Mul(hn::Div(hn::Mul(hn::Mul(mj, four), hn::Add(mu_i, mu_j)), hn::Mul(rho_sum, rho_sum)),
-                                      hn::Mul(r2, f)),
-                              hn::Add(r2, eta2));
-          ax = hn::Add(ax, hn::Mul(s, ux));
-          ay = hn::Add(ay, hn::Mul(s, uy));
+          // The wall's μ_j = (ρ_j / ρ_i) μ_i,wall = ρ_j (ν + ν_T,i).
+          const V mu_j = hn::Mul(rhoj, hn::IfThenElse(fluid_j, nu_j, nui_wall));
+          // 4 m_j (μ_i + μ_j) r² F / ((ρ_i + ρ_j)² (r² + η²))
+          const V s = hn::Mul(hn::Mul(hn::Mul(mj, four), hn::Add(mu_i, mu_j)), e);
+          ax = hn::MulAdd(s, ux, ax);
+          ay = hn::MulAdd(s, uy, ay);
         }
       });
     in.acceleration[2 * ui] = in.gravity_x + hn::GetLane(hn::SumOfLanes(d, ax));
