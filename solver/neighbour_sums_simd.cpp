@@ -42,8 +42,8 @@ void sums_contiguous(const NeighbourSumsInput& in, Index first, Index last, Neig
         const V vj = hn::IfThenElseZero(in_support, block.load(in.volume));
         const V f = gradient_factor<kWendland>(r, q, norm_over_h2);
         if constexpr (kKernelSum) {
-          lambda = hn::Add(lambda, hn::Mul(vj, kernel_value<kWendland>(q, norm)));
-          divergence = hn::Sub(divergence, hn::Mul(hn::Mul(vj, r2), f));
+          lambda = hn::MulAdd(vj, kernel_value<kWendland>(q, norm), lambda);
+          divergence = hn::NegMulAdd(hn::Mul(vj, r2), f, divergence);
           count += hn::CountTrue(d, in_support);
         }
         if constexpr (kSps) {
@@ -54,10 +54,10 @@ void sums_contiguous(const NeighbourSumsInput& in, Index first, Index last, Neig
           const V dvx = hn::Mul(vj, hn::Sub(hn::IfThenElse(fluid_j, ux, wx), vix));
           const V dvy = hn::Mul(vj, hn::Sub(hn::IfThenElse(fluid_j, uy, wy), viy));
           const V gx = hn::Mul(rx, f), gy = hn::Mul(ry, f);
-          g00 = hn::Add(g00, hn::Mul(dvx, gx));
-          g10 = hn::Add(g10, hn::Mul(dvy, gx));
-          g01 = hn::Add(g01, hn::Mul(dvx, gy));
-          g11 = hn::Add(g11, hn::Mul(dvy, gy));
+          g00 = hn::MulAdd(dvx, gx, g00);
+          g10 = hn::MulAdd(dvy, gx, g10);
+          g01 = hn::MulAdd(dvx, gy, g01);
+          g11 = hn::MulAdd(dvy, gy, g11);
           if (in.wall_distance) {
             const V y = hn::Max(hn::Sub(r, half_dr0), zero);
             wall = hn::Min(wall, hn::IfThenElse(hn::AndNot(fluid_j, in_support), y, infinity));
@@ -65,9 +65,10 @@ void sums_contiguous(const NeighbourSumsInput& in, Index first, Index last, Neig
         }
         if constexpr (kCorrection) {
           const V c = hn::Neg(hn::Mul(vj, f));
-          mxx = hn::Add(mxx, hn::Mul(hn::Mul(c, rx), rx));
-          mxy = hn::Add(mxy, hn::Mul(hn::Mul(c, rx), ry));
-          myy = hn::Add(myy, hn::Mul(hn::Mul(c, ry), ry));
+          const V crx = hn::Mul(c, rx);
+          mxx = hn::MulAdd(crx, rx, mxx);
+          mxy = hn::MulAdd(crx, ry, mxy);
+          myy = hn::MulAdd(hn::Mul(c, ry), ry, myy);
         }
       });
     NeighbourSums& s = out[i - first];
