@@ -7,6 +7,7 @@ std::vector<Index> NeighborGrid::build(const std::vector<Vec2>& positions, const
   has_lists_ = false;
   kept_at_.clear();
   cell_ = cell_size;
+  set_inverse_widths();
   lo_ = lo;
   // The lattice is the one over [lo, hi] (counted in doubles: a huge domain must not overflow an
   // int), but only the cells from the particles' first to their last are stored: a small tank in
@@ -122,6 +123,7 @@ void NeighborGrid::restore_state(StateReader& r) {
   r.expect_tag("GRID", "neighbour grid");
   r.get(lo_);
   r.get(cell_);
+  set_inverse_widths();
   r.get(full_);
   r.get(offset_);
   r.get(nx_);

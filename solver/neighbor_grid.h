@@ -90,16 +90,25 @@ class NeighborGrid {
  private:
   // The cell of coordinate v along axis d in the whole [lo, hi] lattice, clamped to it (a
   // non-finite v to its first cell), then among the stored cells.
+  // By a product and a truncation, not a division and floor(): baseline x86-64 has no rounding
+  // instruction, and this ran once a particle in every SIMD pass (8 % of the wave step).
   double lattice_cell(Real v, int d) const {
-    const double c = std::floor((v - lo_[d]) / (cell_ / (d == 0 ? kColumns : kRows)));
-    return c >= 0.0 ? std::min(c, full_[d] - 1.0) : 0.0;
+    const double x = (v - lo_[d]) * inv_width_[d];
+    if (!(x >= 0.0)) return 0.0;  // below the lattice, or NaN
+    const double c = x < 0x1p52 ? static_cast<double>(static_cast<std::int64_t>(x)) : std::floor(x);
+    return std::min(c, full_[d] - 1.0);
   }
   int cell_x(Real x) const { return static_cast<int>(std::clamp(lattice_cell(x, 0) - offset_[0], 0.0, double(nx_ - 1))); }
   int cell_y(Real y) const { return static_cast<int>(std::clamp(lattice_cell(y, 1) - offset_[1], 0.0, double(ny_ - 1))); }
   int cell_of(const Vec2& x) const { return cell_y(x[1]) * nx_ + cell_x(x[0]); }
+  void set_inverse_widths() {
+    inv_width_[0] = 1.0 / (cell_ / kColumns);
+    inv_width_[1] = 1.0 / (cell_ / kRows);
+  }
 
   Vec2 lo_ = Vec2::Zero();
   Real cell_ = 1.0;
+  double inv_width_[2] = {kColumns, kRows};  // 1 / a cell's width and height
   double full_[2] = {1.0, 1.0};    // cells of the whole lattice along x and y
   double offset_[2] = {0.0, 0.0};  // the first stored cell along x and y
   int nx_ = 1, ny_ = 1;            // cells stored: from the particles' first to their last
