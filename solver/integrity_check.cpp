@@ -40,55 +40,79 @@ bool IntegrityCheck::near_a_wall_line(const Vec2& x, Real distance) const {
   });
 }
 
-StepReport IntegrityCheck::check(State& state) const {
-  Particles& p = state.particles;
-  std::vector<char> leaving;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!is_fluid(p.kind[i])) continue;
-    const Vec2& x = p.position[i];
-    if (!std::isfinite(x[0]) || !std::isfinite(x[1]))
-      return failure(StepStatus::NonFinite, "position is not finite " + where(state, i));
-    if (!std::isfinite(p.velocity[i][0]) || !std::isfinite(p.velocity[i][1]))
-      return failure(StepStatus::NonFinite, "velocity is not finite " + where(state, i));
-    if (!std::isfinite(p.density[i]) || p.density[i] <= 0.0)
-      return failure(StepStatus::NonFinite, "density is not finite and positive " + where(state, i));
+IntegrityCheck::Verdict IntegrityCheck::inspect(const State& state, std::size_t i, StepReport* report) const {
+  const Particles& p = state.particles;
+  const auto fail = [&](StepStatus status, auto&& message) {
+    if (report) *report = failure(status, message());
+    return Verdict::Failed;
+  };
+  const Vec2& x = p.position[i];
+  if (!std::isfinite(x[0]) || !std::isfinite(x[1]))
+    return fail(StepStatus::NonFinite, [&] { return "position is not finite " + where(state, i); });
+  if (!std::isfinite(p.velocity[i][0]) || !std::isfinite(p.velocity[i][1]))
+    return fail(StepStatus::NonFinite, [&] { return "velocity is not finite " + where(state, i); });
+  if (!std::isfinite(p.density[i]) || p.density[i] <= 0.0)
+    return fail(StepStatus::NonFinite, [&] { return "density is not finite and positive " + where(state, i); });
 
-    // Closed sides are usually wall lines, which fluid may touch: only past half a spacing
-    // beyond them has it left. Open sides remove a particle as soon as it crosses.
-    const Real m = margin_;
-    const bool out_left = x[0] < domain_.min[0] - (open_.left ? 0.0 : m);
-    const bool out_right = x[0] > domain_.max[0] + (open_.right ? 0.0 : m);
-    const bool out_bottom = x[1] < domain_.min[1] - (open_.bottom ? 0.0 : m);
-    const bool out_top = x[1] > domain_.max[1] + (open_.top ? 0.0 : m);
-    if (out_left || out_right || out_bottom || out_top) {
-      const bool through_open = (out_left && open_.left) || (out_right && open_.right) ||
-                                (out_bottom && open_.bottom) || (out_top && open_.top);
-      if (!through_open) {
+  // Closed sides are usually wall lines, which fluid may touch: only past half a spacing
+  // beyond them has it left. Open sides remove a particle as soon as it crosses.
+  const Real m = margin_;
+  const bool out_left = x[0] < domain_.min[0] - (open_.left ? 0.0 : m);
+  const bool out_right = x[0] > domain_.max[0] + (open_.right ? 0.0 : m);
+  const bool out_bottom = x[1] < domain_.min[1] - (open_.bottom ? 0.0 : m);
+  const bool out_top = x[1] > domain_.max[1] + (open_.top ? 0.0 : m);
+  if (out_left || out_right || out_bottom || out_top) {
+    const bool through_open = (out_left && open_.left) || (out_right && open_.right) ||
+                              (out_bottom && open_.bottom) || (out_top && open_.top);
+    if (through_open) return Verdict::Leaving;
+    return fail(StepStatus::LeftDomain, [&] {
+      std::ostringstream o;
+      o << "fluid left the domain through a closed side " << where(state, i) << " at (" << x[0] << ", " << x[1]
+        << ") m";
+      return o.str();
+    });
+  }
+  for (const WallBand& s : segments_) {
+    const Real depth = (x - s.a).dot(s.n);
+    const Real along = (x - s.a).dot(s.t);
+    if (depth > 0.5 * s.thickness && depth < s.thickness && along >= 0.0 && along <= s.length) {
+      // Deep in this segment's band, but a band also reaches under the neighbouring segment's
+      // face at a convex corner (a seawall crest's landward edge: the drop's band reaches up to
+      // the crest line). Only a particle that is also far from every wall line is inside.
+      if (near_a_wall_line(x, 0.5 * s.thickness)) continue;
+      return fail(StepStatus::ParticleInWall, [&] {
         std::ostringstream o;
-        o << "fluid left the domain through a closed side " << where(state, i) << " at (" << x[0]
-          << ", " << x[1] << ") m";
-        return failure(StepStatus::LeftDomain, o.str());
-      }
-      if (leaving.empty()) leaving.assign(p.size(), 0);
-      leaving[i] = 1;
-      continue;
-    }
-    for (const WallBand& s : segments_) {
-      const Real depth = (x - s.a).dot(s.n);
-      const Real along = (x - s.a).dot(s.t);
-      if (depth > 0.5 * s.thickness && depth < s.thickness && along >= 0.0 && along <= s.length) {
-        // Deep in this segment's band, but a band also reaches under the neighbouring segment's
-        // face at a convex corner (a seawall crest's landward edge: the drop's band reaches up to
-        // the crest line). Only a particle that is also far from every wall line is inside.
-        if (near_a_wall_line(x, 0.5 * s.thickness)) continue;
-        std::ostringstream o;
-        o << "fluid particle inside a wall " << where(state, i) << " at (" << x[0] << ", " << x[1]
-          << ") m";
-        return failure(StepStatus::ParticleInWall, o.str());
-      }
+        o << "fluid particle inside a wall " << where(state, i) << " at (" << x[0] << ", " << x[1] << ") m";
+        return o.str();
+      });
     }
   }
-  if (!leaving.empty()) {
+  return Verdict::Ok;
+}
+
+StepReport IntegrityCheck::check(State& state) const {
+  Particles& p = state.particles;
+  // In parallel (it was 7 % of a two-thread dam-break step run serially): the lowest failing
+  // index is a min, so the report is the serial loop's whatever the thread count.
+  const auto n = static_cast<std::ptrdiff_t>(p.size());
+  std::ptrdiff_t first_failed = n;
+  bool any_leaving = false;
+#pragma omp parallel for schedule(static) reduction(min : first_failed) reduction(|| : any_leaving)
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    if (!is_fluid(p.kind[static_cast<std::size_t>(i)])) continue;
+    const Verdict v = inspect(state, static_cast<std::size_t>(i), nullptr);
+    if (v == Verdict::Failed) first_failed = std::min(first_failed, i);
+    any_leaving = any_leaving || v == Verdict::Leaving;
+  }
+  if (first_failed < n) {
+    StepReport report;
+    inspect(state, static_cast<std::size_t>(first_failed), &report);
+    return report;
+  }
+  if (any_leaving) {
+    std::vector<char> leaving(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i)
+      leaving[i] = is_fluid(p.kind[i]) && inspect(state, i, nullptr) == Verdict::Leaving;
     for (char c : leaving) state.removed += c;
     p.remove_if(leaving);
   }

@@ -19,6 +19,10 @@ class IntegrityCheck {
  private:
   // Whether x lies within `distance` of any wall segment (the line itself, not its band).
   bool near_a_wall_line(const Vec2& x, Real distance) const;
+  // Fluid particle i's verdict: OK, leaving through an open side, or a failure, whose report is
+  // written only when `report` is given (the check looks in parallel, then reports the first).
+  enum class Verdict { Ok, Leaving, Failed };
+  Verdict inspect(const State& state, std::size_t i, StepReport* report) const;
   std::vector<WallBand> segments_;
   Box domain_;
   OpenSides open_;
