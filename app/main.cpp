@@ -41,10 +41,14 @@ constexpr int kExitNoDisplay = 3;
 int exit_interrupted() { return 128 + (interrupt_signal() ? interrupt_signal() : SIGINT); }
 
 // Idle OpenMP threads must sleep, not spin: two cores are shared with llvmpipe and x264
-// (DESIGN §3). libgomp reads OMP_WAIT_POLICY once, before main, so set it and re-execute.
+// (DESIGN §3). But a step is a dozen parallel regions back to back, and a thread put to sleep at
+// the end of each was woken for the next one: 15 % of a two-thread step (docs/performance.md).
+// So a thread spins about 0.1 ms (libgomp's 10 000 spins) before it sleeps. libgomp reads both
+// once, before main, so set them and re-execute.
 void ensure_passive_openmp(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY")) return;
   setenv("OMP_WAIT_POLICY", "passive", 1);
+  setenv("GOMP_SPINCOUNT", "10000", 0);  // a user's own spin count stays
   execv("/proc/self/exe", argv);  // returns only on failure: then carry on as we are
 }
 

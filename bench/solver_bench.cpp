@@ -6,8 +6,9 @@
 // and with ISPH (laminar + SPS, its default shifting and Jacobi-preconditioned BiCGSTAB). Then the
 // wave presets' settings (symplectic, SPS, surface viscosity, h = 2 dr0) on cases/solitary_slope.json
 // at its default dr0 and at the validation's 1 cm.
-// Second argument: OpenMP threads (1 and 2 for each case). Run with OMP_WAIT_POLICY=passive, as
-// `overtop` sets for itself, so that idle threads sleep between parallel regions as in a run.
+// Second argument: OpenMP threads (1 and 2 for each case). Run with OMP_WAIT_POLICY=passive
+// GOMP_SPINCOUNT=10000, as `overtop` sets for itself, so that threads wait between parallel
+// regions as in a run (a short spin, then sleep).
 // Besides particle-steps/s, each benchmark reports the share of the step's wall time of its three
 // costliest stages (solver/step_profile.h), named in the counter.
 #include <benchmark/benchmark.h>
