@@ -4,7 +4,8 @@ add_library(overtop_solver STATIC ${OVERTOP_SOLVER_SOURCES})
 target_include_directories(overtop_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(overtop_solver PUBLIC overtop_coastal Eigen3::Eigen OpenMP::OpenMP_CXX
                                      PRIVATE fmt::fmt hwy::hwy overtop_warnings overtop_sanitize)
-# Each pair term of the SIMD passes rounds as the scalar loops' (the tests compare them): no
-# a·b + c fused into one FMA rounding (the ISO C++ mode already says so; stated because it matters).
+# The SIMD passes fuse a·b + c where they say so (Highway's MulAdd, one rounding where the
+# machine has FMA), nowhere else: no contraction by the compiler (the ISO C++ mode already says
+# so; stated because the tests compare these passes with the scalar loops).
 set_source_files_properties(rates_simd.cpp neighbour_sums_simd.cpp wall_extrapolation_simd.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(overtop_solver INTERFACE overtop_sanitize)

@@ -1,6 +1,6 @@
 // Compiled once per instruction set by Highway's foreach_target (solver/neighbour_sums_simd.h).
-// The pair terms are the scalar loop's (neighbour_sums.h and the sums it carries), in its order
-// within a pair: change both together (tests/unit/simd_passes_test.cpp compares them).
+// The pair terms are the scalar loop's (neighbour_sums.h and the sums it carries), with the sums
+// as fused multiply-adds: change both together (tests/unit/simd_passes_test.cpp compares them).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "solver/neighbour_sums_simd.cpp"
 #include <hwy/foreach_target.h>  // re-includes this file once per target

@@ -1,6 +1,7 @@
 // Compiled once per instruction set by Highway's foreach_target (solver/rates_simd.h). The terms
-// are the scalar pass's (wcsph_scheme.cpp and the pair terms it calls), in its order within a
-// pair: change both together (tests/unit/simd_passes_test.cpp compares them).
+// are the scalar pass's (wcsph_scheme.cpp and the pair terms it calls), rearranged to one
+// division a pair and fused multiply-adds, so they round otherwise: change both together
+// (tests/unit/simd_passes_test.cpp compares them within 1e-9 of the largest rate).
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "solver/rates_simd.cpp"
 #include <hwy/foreach_target.h>  // re-includes this file once per target

@@ -3,9 +3,9 @@
 // lanes over each particle's candidates: the cell sort keeps a cell row's particles contiguous, so
 // a particle's candidates are three index ranges, loaded as vectors instead of gathered from its
 // neighbour list (gathering the ≈ 14 fields of each listed neighbour cost as much as the scalar
-// loop: docs/performance.md). The pair terms are the scalar loop's; the sum over a particle's
-// neighbours is made lane by lane and the lanes added at the end, so the rates differ from the
-// scalar loop's in the last bits. Every particle is summed by one thread in a fixed order: the
+// loop: docs/performance.md). The pair terms are the scalar loop's, rearranged to one division a
+// pair and fused multiply-adds; the sum over a particle's neighbours is made lane by lane and the
+// lanes added at the end, so the rates differ from the scalar loop's in the last bits. Every particle is summed by one thread in a fixed order: the
 // same bits on any thread count, and on any machine with the same vector width. Highway picks the
 // widest instruction set the machine has at run time (AVX-512 on this project's machines, 8
 // candidates at a time); baseline x86-64 still runs.
