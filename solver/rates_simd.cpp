@@ -62,7 +62,7 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
     V ax = zero, ay = zero, drho = zero;
     for_each_candidate_block(*in.grid, in.position[2 * ui], in.position[2 * ui + 1], in.count,
                              [&](const CandidateBlock& block, M lanes) HWY_ATTR __attribute__((always_inline)) {
-        const auto [rx, ry, r2_raw, in_support] = pairs_in_support(block, lanes, in.position, xi, yi, i, support2);
+        const auto [rx, ry, r2, in_support] = pairs_in_support(block, lanes, in.position, xi, yi, i, support2);
         if (hn::AllFalse(d, in_support)) return;
         V vjx, vjy, pvx, pvy, wvx, wvy, l00, l10, l01, l11, volj, rho_hydro_j, nu_j;
         block.load2(in.velocity, vjx, vjy);
@@ -76,18 +76,18 @@ void rates_contiguous(const RatesInput& in, Index first, Index last) {
         }
         if constexpr (!kArtificial) nu_j = block.load(in.nu_effective);
         const M fluid_j = block.fluid(in.kind);
-        const V r = hn::Sqrt(r2_raw);
+        const V r = hn::Sqrt(r2);
         const V q = hn::Mul(r, inv_h);
         // Zero outside the support: every term below vanishes there.
         const V f = hn::IfThenElseZero(in_support, gradient_factor<kWendland>(r, q, norm));
         const V gwx = hn::Mul(rx, f), gwy = hn::Mul(ry, f);
-        const V r2f = hn::Mul(r2_raw, f);
+        const V r2f = hn::Mul(r2, f);
         // One division a pair (a division costs what ten multiplications do): 1 / (D (r² + η²)),
         // D the viscous term's denominator, (ρ_i + ρ_j)² or the artificial term's ρ̄_ij; e, the
         // viscous term's r² F / (D (r² + η²)), is with D the δ-SPH term's.
         const V rho_sum = hn::Add(rhoi, rhoj);
         const V denominator = kArtificial ? hn::Mul(half, rho_sum) : hn::Mul(rho_sum, rho_sum);
-        const V inv = hn::Div(one, hn::Mul(denominator, hn::Add(r2_raw, eta2)));
+        const V inv = hn::Div(one, hn::Mul(denominator, hn::Add(r2, eta2)));
         const V e = hn::Mul(r2f, inv);
         const V wx = hn::IfThenElse(fluid_j, vjx, pvx), wy = hn::IfThenElse(fluid_j, vjy, pvy);
         const V uwx = hn::Sub(vix, wx), uwy = hn::Sub(viy, wy);
