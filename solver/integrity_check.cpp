@@ -95,23 +95,22 @@ StepReport IntegrityCheck::check(State& state) const {
   // In parallel (it was 7 % of a two-thread dam-break step run serially): the lowest failing
   // index is a min, so the report is the serial loop's whatever the thread count.
   const auto n = static_cast<std::ptrdiff_t>(p.size());
-  std::ptrdiff_t first_failed = n;
-  bool any_leaving = false;
-#pragma omp parallel for schedule(static) reduction(min : first_failed) reduction(|| : any_leaving)
+  std::ptrdiff_t first_failed = n, first_leaving = n;
+#pragma omp parallel for schedule(static) reduction(min : first_failed, first_leaving)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     if (!is_fluid(p.kind[static_cast<std::size_t>(i)])) continue;
     const Verdict v = inspect(state, static_cast<std::size_t>(i), nullptr);
     if (v == Verdict::Failed) first_failed = std::min(first_failed, i);
-    any_leaving = any_leaving || v == Verdict::Leaving;
+    if (v == Verdict::Leaving) first_leaving = std::min(first_leaving, i);
   }
   if (first_failed < n) {
     StepReport report;
     inspect(state, static_cast<std::size_t>(first_failed), &report);
     return report;
   }
-  if (any_leaving) {
+  if (first_leaving < n) {  // rare: flag the leavers from the first one on
     std::vector<char> leaving(p.size(), 0);
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (auto i = static_cast<std::size_t>(first_leaving); i < p.size(); ++i)
       leaving[i] = is_fluid(p.kind[i]) && inspect(state, i, nullptr) == Verdict::Leaving;
     for (char c : leaving) state.removed += c;
     p.remove_if(leaving);

@@ -24,12 +24,18 @@ CaseSpec block_in_a_box(bool open_top) {
   return c;
 }
 
+// The case's particles after a step of 1e-4 s.
+State stepped_state(const CaseSpec& c) {
+  State s = build_initial_state(c);
+  s.last_dt = 1e-4;
+  return s;
+}
+
 }  // namespace
 
 TEST(IntegrityCheck, FluidPastAnOpenTopIsRemovedAndCounted) {
   const CaseSpec c = block_in_a_box(true);
-  State s = build_initial_state(c);
-  s.last_dt = 1e-4;
+  State s = stepped_state(c);
   const std::size_t n = s.particles.size();
   ASSERT_GT(n, 2u);
   ASSERT_TRUE(is_fluid(s.particles.kind[0]));
@@ -45,8 +51,7 @@ TEST(IntegrityCheck, FluidPastAnOpenTopIsRemovedAndCounted) {
 
 TEST(IntegrityCheck, FluidPastAClosedTopFailsTheRunOnlyBeyondHalfASpacing) {
   const CaseSpec c = block_in_a_box(false);
-  State s = build_initial_state(c);
-  s.last_dt = 1e-4;
+  State s = stepped_state(c);
   const std::size_t n = s.particles.size();
   const IntegrityCheck check(c, 1e-4);
   s.particles.position[0] = Vec2(0.5, 1.0 + 0.4 * c.dr0);
@@ -63,8 +68,7 @@ TEST(IntegrityCheck, FluidPastAClosedTopFailsTheRunOnlyBeyondHalfASpacing) {
 // particle's, as a serial loop would, on any thread count, and removes nothing that step.
 TEST(IntegrityCheck, ReportsTheLowestFaultyParticleWhateverTheThreadCount) {
   const CaseSpec c = block_in_a_box(true);
-  State s = build_initial_state(c);
-  s.last_dt = 1e-4;
+  State s = stepped_state(c);
   const std::size_t n = s.particles.size();
   ASSERT_GT(n, 300u);
   const IntegrityCheck check(c, 1e-4);
